@@ -14,7 +14,16 @@ foreach(dir planner sim agents worlds render cli shared)
     add_executable(test_${dir} ${srcs} ${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp)
   endif()
   target_link_libraries(test_${dir} PRIVATE doctest::doctest nlohmann_json::nlohmann_json)
-  foreach(lib efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment)
+  # Each suite links only its own library (and what that pulls in), so a
+  # half-edited folder elsewhere does not stop it building.
+  if(dir STREQUAL "cli")
+    set(libs efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment)
+  elseif(dir STREQUAL "shared")
+    set(libs efsim_planner)
+  else()
+    set(libs efsim_${dir})
+  endif()
+  foreach(lib ${libs})
     if(TARGET ${lib})
       target_link_libraries(test_${dir} PRIVATE ${lib})
     endif()
@@ -23,7 +32,9 @@ foreach(dir planner sim agents worlds render cli shared)
     EFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     EFSIM_SHARED_DIR="${EFSIM_SHARED_DIR}"
     EFSIM_BINARY="$<TARGET_FILE:efsim>")
-  add_dependencies(test_${dir} efsim)
+  if(dir STREQUAL "cli")
+    add_dependencies(test_${dir} efsim)  # the CLI suite runs the binary
+  endif()
   if(dir STREQUAL "shared")
     add_test(NAME shared COMMAND test_shared)
     set_tests_properties(shared PROPERTIES SKIP_RETURN_CODE 77)

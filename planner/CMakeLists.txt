@@ -1,0 +1,6 @@
+# efsim_planner: pure decision making (POMDPs, QMDP, beliefs, MODIA, learning,
+# the Experience Filter, .pomdp I/O). Depends on nothing else of ours and on
+# no Bullet/OSMesa type.
+file(GLOB EFSIM_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(efsim_planner STATIC ${EFSIM_PLANNER_SOURCES})
+target_link_libraries(efsim_planner PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX)
