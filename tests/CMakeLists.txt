@@ -3,7 +3,7 @@
 # files) live in tests/shared/ and exit 77 (reported as skipped) when it is absent.
 include(doctest)
 set(EFSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The spec's shared folder (optional)")
-foreach(dir planner sim agents worlds render cli shared)
+foreach(dir planner sim agents worlds render experiment cli shared)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT srcs)
     continue()

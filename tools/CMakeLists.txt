@@ -1,3 +1,5 @@
+add_subdirectory(experiment)
+
 # The efsim command line: main.cpp builds the CLI11 app, each cmd_*.cpp
 # registers one group of subcommands (kept thin: parse, call libraries, print).
 file(GLOB EFSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/efsim/*.cpp)
