@@ -49,8 +49,8 @@ std::filesystem::path histories_path(const std::filesystem::path& dir, const std
 std::filesystem::path histories_path(const std::filesystem::path& dir, const std::string& env,
                                      const std::string& shard);
 // Every DIR/<env>.hist and DIR/<env>.*.hist, in file-name order, concatenated.
-// Throws std::runtime_error if there is none, or "FILE:LINE: episode of
-// environment 'x' in a file of 'y'" when an episode's env does not match.
+// Throws std::runtime_error if there is none, or "FILE: episode N (seed S)
+// is of environment 'x' in a file of 'y'" when an episode's env does not match.
 std::vector<EpisodeHistory> read_histories_dir(const std::filesystem::path& dir,
                                                const std::string& env);
 
