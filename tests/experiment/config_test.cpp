@@ -1,0 +1,83 @@
+// The experiment config: defaults are the paper's protocol; every bad input is
+// refused with FILE:LINE: message.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "tests/cli/cli_runner.h"
+#include "tools/experiment/config.h"
+
+using namespace efsim::experiment;
+using efsim::test::TempDir;
+using efsim::test::write_text;
+
+namespace {
+std::string load_error(const std::string& xml) {
+  TempDir dir;
+  write_text(dir / "c.xml", xml);
+  try {
+    load_experiment_config(dir / "c.xml");
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    return msg.substr(msg.find("c.xml"));
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST_CASE("the shipped table1.xml is the paper's protocol") {
+  const auto c = load_experiment_config(std::string(EFSIM_SOURCE_DIR) + "/worlds/table1.xml");
+  CHECK(c.training_envs.size() == 18);
+  CHECK(c.training_seeds.size() == 101);
+  CHECK(c.training_seeds.back() == 100);
+  CHECK(c.prior_count == 2000);
+  REQUIRE(c.holdouts.size() == 1);
+  CHECK(efsim::planner::environment_name(c.holdouts[0]) == "no-low-normal");
+  CHECK(c.efforts == std::vector<int>{3, 6, 9, 12, 15});
+  CHECK(c.trials == 15);
+  CHECK(c.sigma == 1);
+  CHECK(c.lengthscale == 1);
+  CHECK(c.kernel == KernelChoice::fixed);
+  CHECK(c.entire == EntireVariant::pooled);
+  CHECK(c.world_file.filename() == "t_intersection.xml");
+}
+
+TEST_CASE("a minimal config takes every default") {
+  TempDir dir;
+  write_text(dir / "c.xml", "<experiment><world file='w.xml'/></experiment>");
+  const auto c = load_experiment_config(dir / "c.xml");
+  CHECK(c.training_seeds.size() == 101);
+  CHECK(c.trials == 15);
+  CHECK(c.world_file == dir.path / "w.xml");
+}
+
+TEST_CASE("bad configs name file, line and field") {
+  CHECK(load_error("<experiment>\n<world file='w.xml'>\n</experiment>") ==
+        "c.xml:2: malformed XML (XML_ERROR_MISMATCHED_ELEMENT)");
+  CHECK(load_error("<experiment>\n<world file='w.xml'/>\n<trainig/>\n</experiment>") ==
+        "c.xml:3: unknown element <trainig>");
+  CHECK(load_error("<experiment>\n<world file='w.xml'/>\n<evaluation trails='3'/>\n</experiment>") ==
+        "c.xml:3: <evaluation>: unknown attribute 'trails'");
+  CHECK(load_error("<experiment><world file='w.xml'/>\n\n<evaluation trials='-1'/></experiment>") ==
+        "c.xml:3: <evaluation>: attribute 'trials': -1 is out of range [1, 1e+06]");
+  CHECK(load_error("<experiment><world file='w.xml'/><training prior_count='nan'/></experiment>") ==
+        "c.xml:1: <training>: attribute 'prior_count': not a number: 'nan'");
+  CHECK(load_error("<experiment><world file='w.xml'/><training seeds='5..2'/></experiment>") ==
+        "c.xml:1: <training>: attribute 'seeds': bad seed range '5..2': want A..B or A,B,C");
+  CHECK(load_error("<experiment><world file='w.xml'/><evaluation efforts='3,18'/></experiment>") ==
+        "c.xml:1: <evaluation>: attribute 'efforts': '18' is not a training effort in 1..17");
+  CHECK(load_error("<experiment><world file='w.xml'/><evaluation holdout='no-low-fast'/></experiment>")
+            .rfind("c.xml:1: <evaluation>: attribute 'holdout': unknown environment 'no-low-fast'", 0) == 0);
+  CHECK(load_error("<experiment/>") == "c.xml:1: <experiment> needs a <world file=\"...\"/>");
+  CHECK(load_error("<config/>") == "c.xml:1: the root element must be <experiment>");
+}
+
+TEST_CASE("seed lists") {
+  CHECK(parse_seed_list("0..3") == std::vector<std::uint64_t>{0, 1, 2, 3});
+  CHECK(parse_seed_list("7, 2,9") == std::vector<std::uint64_t>{7, 2, 9});
+  CHECK(parse_seed_list("0..1,5") == std::vector<std::uint64_t>{0, 1, 5});
+  CHECK_THROWS_WITH(parse_seed_list("a..b"), "bad seed range 'a..b': want A..B or A,B,C");
+  CHECK_THROWS_WITH(parse_seed_list(""), "bad seed range '': want A..B or A,B,C");
+}

@@ -1,0 +1,221 @@
+#include "tools/experiment/config.h"
+
+#include <tinyxml2.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace efsim::experiment {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\n\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\n\r") - b + 1);
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, sep)) out.push_back(trim(item));
+  return out;
+}
+
+bool parse_u64(const std::string& s, std::uint64_t& v) {
+  if (s.empty()) return false;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+// Reads one element's attributes against the set it may have, so an unknown
+// attribute (a typo) is an error instead of a silently ignored setting.
+class Element {
+ public:
+  Element(const tinyxml2::XMLElement* e, std::string file, std::set<std::string> allowed)
+      : e_(e), file_(std::move(file)) {
+    for (auto* a = e->FirstAttribute(); a; a = a->Next())
+      if (!allowed.count(a->Name())) fail(std::string("unknown attribute '") + a->Name() + "'");
+  }
+  [[noreturn]] void fail(const std::string& msg) const {
+    throw std::runtime_error(file_ + ":" + std::to_string(e_->GetLineNum()) + ": <" + e_->Name() +
+                             ">: " + msg);
+  }
+  const char* raw(const char* name) const { return e_->Attribute(name); }
+  double number(const char* name, double def, double lo, double hi) const {
+    const char* v = raw(name);
+    if (!v) return def;
+    double x = 0;
+    const std::string s = trim(v);
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(x))
+      fail(std::string("attribute '") + name + "': not a number: '" + v + "'");
+    if (x < lo || x > hi)
+      fail(std::string("attribute '") + name + "': " + s + " is out of range [" + fmt(lo) + ", " +
+           fmt(hi) + "]");
+    return x;
+  }
+  int integer(const char* name, int def, int lo, int hi) const {
+    const double x = number(name, def, lo, hi);
+    if (x != std::floor(x)) fail(std::string("attribute '") + name + "': not an integer");
+    return static_cast<int>(x);
+  }
+  std::string text(const char* name, const std::string& def) const {
+    const char* v = raw(name);
+    return v ? trim(v) : def;
+  }
+  std::vector<planner::Environment> envs(const char* name, std::vector<planner::Environment> def) const {
+    const char* v = raw(name);
+    if (!v) return def;
+    if (trim(v) == "all") return planner::all_environments();
+    std::vector<planner::Environment> out;
+    for (const auto& part : split(v, ',')) {
+      try {
+        out.push_back(planner::parse_environment(part));
+      } catch (const std::exception& e) {
+        fail(std::string("attribute '") + name + "': " + e.what());
+      }
+    }
+    if (out.empty()) fail(std::string("attribute '") + name + "': empty list");
+    return out;
+  }
+  std::vector<std::uint64_t> seeds(const char* name, std::vector<std::uint64_t> def) const {
+    const char* v = raw(name);
+    if (!v) return def;
+    try {
+      return parse_seed_list(v);
+    } catch (const std::exception& e) {
+      fail(std::string("attribute '") + name + "': " + e.what());
+    }
+  }
+
+ private:
+  static std::string fmt(double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  }
+  const tinyxml2::XMLElement* e_;
+  std::string file_;
+};
+
+std::vector<std::uint64_t> range(std::uint64_t a, std::uint64_t b) {
+  std::vector<std::uint64_t> v;
+  for (auto i = a; i <= b; ++i) v.push_back(i);
+  return v;
+}
+
+}  // namespace
+
+std::vector<std::uint64_t> parse_seed_list(const std::string& text) {
+  const auto bad = [&] { return std::invalid_argument("bad seed range '" + text + "': want A..B or A,B,C"); };
+  std::vector<std::uint64_t> out;
+  if (trim(text).empty()) throw bad();
+  for (const auto& part : split(text, ',')) {
+    const auto dots = part.find("..");
+    std::uint64_t a = 0, b = 0;
+    if (dots == std::string::npos) {
+      if (!parse_u64(part, a)) throw bad();
+      out.push_back(a);
+    } else {
+      if (!parse_u64(trim(part.substr(0, dots)), a) || !parse_u64(trim(part.substr(dots + 2)), b) || b < a ||
+          b - a > 10'000'000)
+        throw bad();
+      for (auto i = a; i <= b; ++i) out.push_back(i);
+    }
+  }
+  return out;
+}
+
+ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(file + ": cannot open the experiment config");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  ExperimentConfig c;
+  c.text = ss.str();
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(c.text.data(), c.text.size()) != tinyxml2::XML_SUCCESS)
+    throw std::runtime_error(file + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML (" + doc.ErrorName() + ")");
+  const auto* root = doc.RootElement();
+  if (!root || std::string(root->Name()) != "experiment")
+    throw std::runtime_error(file + ":" + std::to_string(root ? root->GetLineNum() : 1) +
+                             ": the root element must be <experiment>");
+  const Element root_attributes(root, file, {"name"});  // validates them
+  (void)root_attributes;
+  c.training_envs = planner::all_environments();
+  c.training_seeds = range(0, 100);
+  c.holdouts = {planner::parse_environment("no-low-normal")};
+  bool have_world = false;
+  std::set<std::string> seen;
+  for (auto* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string name = e->Name();
+    if (seen.count(name))
+      throw std::runtime_error(file + ":" + std::to_string(e->GetLineNum()) + ": <" + name +
+                               "> given twice");
+    seen.insert(name);
+    if (name == "world") {
+      Element el(e, file, {"file"});
+      const std::string w = el.text("file", "");
+      if (w.empty()) el.fail("attribute 'file' is required");
+      c.world_file = path.parent_path() / w;
+      have_world = true;
+    } else if (name == "training") {
+      Element el(e, file, {"environments", "seeds", "prior_count"});
+      c.training_envs = el.envs("environments", c.training_envs);
+      c.training_seeds = el.seeds("seeds", c.training_seeds);
+      c.prior_count = el.number("prior_count", c.prior_count, 0, 1e12);
+    } else if (name == "evaluation") {
+      Element el(e, file, {"holdout", "efforts", "trials", "first_seed"});
+      c.holdouts = el.envs("holdout", c.holdouts);
+      if (const char* v = el.raw("efforts")) {
+        c.efforts.clear();
+        for (const auto& part : split(v, ',')) {
+          std::uint64_t x = 0;
+          if (!parse_u64(part, x) || x < 1 || x > 17)
+            el.fail("attribute 'efforts': '" + part + "' is not a training effort in 1..17");
+          c.efforts.push_back(static_cast<int>(x));
+        }
+      }
+      c.trials = el.integer("trials", c.trials, 1, 1000000);
+      c.first_trial_seed = static_cast<std::uint64_t>(el.number("first_seed", 0, 0, 1e15));
+    } else if (name == "experience_filter") {
+      Element el(e, file, {"kernel", "sigma", "lengthscale", "per_axis"});
+      const std::string k = el.text("kernel", "gaussian");
+      if (k != "gaussian") el.fail("attribute 'kernel': '" + k + "': the protocol's filter is gaussian");
+      c.sigma = el.number("sigma", c.sigma, 1e-9, 1e9);
+      const std::string l = el.text("lengthscale", "1");
+      if (l == "fitted") c.kernel = KernelChoice::fitted;
+      else c.lengthscale = el.number("lengthscale", 1, 1e-9, 1e9);
+      const std::string pa = el.text("per_axis", "false");
+      if (pa != "true" && pa != "false") el.fail("attribute 'per_axis': want true or false");
+      c.per_axis_fit = pa == "true";
+    } else if (name == "entire_dataset") {
+      Element el(e, file, {"variant"});
+      const std::string v = el.text("variant", "pooled");
+      if (v == "pooled") c.entire = EntireVariant::pooled;
+      else if (v == "mean") c.entire = EntireVariant::mean;
+      else el.fail("attribute 'variant': '" + v + "': want pooled or mean");
+    } else if (name == "statistics") {
+      Element el(e, file, {"bootstrap_samples", "bootstrap_seed", "confidence"});
+      c.bootstrap_samples = el.integer("bootstrap_samples", c.bootstrap_samples, 1, 10000000);
+      c.bootstrap_seed = static_cast<std::uint64_t>(el.number("bootstrap_seed", 2023, 0, 1e15));
+      c.confidence = el.number("confidence", c.confidence, 0.5, 0.999);
+    } else {
+      throw std::runtime_error(file + ":" + std::to_string(e->GetLineNum()) + ": unknown element <" +
+                               name + ">");
+    }
+  }
+  if (!have_world)
+    throw std::runtime_error(file + ":" + std::to_string(root->GetLineNum()) +
+                             ": <experiment> needs a <world file=\"...\"/>");
+  return c;
+}
+
+}  // namespace efsim::experiment

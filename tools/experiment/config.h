@@ -1,0 +1,43 @@
+// The experiment protocol as data (SPEC §6), read from a documented XML config
+// file (worlds/table1.xml holds the paper's settings; every attribute has the
+// paper's value as its default).
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "planner/environment.h"
+
+namespace efsim::experiment {
+
+enum class EntireVariant { pooled, mean };  // paper's wording vs public code
+enum class KernelChoice { fixed, fitted };  // ℓ from the config, or fitted by LOO likelihood
+
+struct ExperimentConfig {
+  std::filesystem::path world_file;              // resolved relative to the config file
+  std::vector<planner::Environment> training_envs;  // default all 18
+  std::vector<std::uint64_t> training_seeds;     // default 0..100
+  double prior_count = 2000;
+  std::vector<planner::Environment> holdouts;    // default {no-low-normal}
+  std::vector<int> efforts{3, 6, 9, 12, 15};
+  int trials = 15;
+  std::uint64_t first_trial_seed = 0;            // trials use seeds first..first+trials-1
+  double sigma = 1, lengthscale = 1;             // gaussian kernel
+  KernelChoice kernel = KernelChoice::fixed;
+  bool per_axis_fit = false;
+  EntireVariant entire = EntireVariant::pooled;
+  int bootstrap_samples = 10000;
+  std::uint64_t bootstrap_seed = 2023;
+  double confidence = 0.95;
+  std::string text;                              // the config file's bytes (stage keys hash it)
+};
+
+// Throws std::runtime_error "FILE:LINE: message" for malformed XML, unknown
+// elements/attributes and out-of-range values.
+ExperimentConfig load_experiment_config(const std::filesystem::path& path);
+
+// "0..100" or "0,3,7" (also mixed: "0..4,9"); throws "bad seed range '…'".
+std::vector<std::uint64_t> parse_seed_list(const std::string& text);
+
+}  // namespace efsim::experiment
