@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <cmath>
+#include <vector>
 
 namespace efsim::sim {
 
@@ -34,5 +35,49 @@ struct OrientedBox {
 
 bool overlaps(const OrientedBox& a, const OrientedBox& b);  // separating axis test
 double gap(const OrientedBox& a, const OrientedBox& b);     // 0 when overlapping
+
+// --- Added by sim (additive): segment helpers and an arc-length polyline. ---
+
+// Shortest distance from q to the segment [a, b] (a == b allowed).
+double point_segment_distance(Vec2 q, Vec2 a, Vec2 b);
+// True when segments [a, b] and [c, d] share a point (touching counts).
+bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
+// Shortest distance between segments [a, b] and [c, d]; 0 when they intersect.
+double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
+
+// The entry parameter t in [0, 1] at which the segment from->to first touches
+// the box footprint (0 if `from` is inside), or a negative value if it misses.
+// Slab test in the box frame: the cheap exact ray-box query the raycaster uses.
+double segment_box_entry(Vec2 from, Vec2 to, const OrientedBox& box);
+
+// A path through the plane parametrised by arc length s (metres from the first
+// point). Queries clamp s to [0, length()]. Built from >= 2 points; repeated
+// consecutive points are dropped (a zero-length segment has no heading).
+class Polyline {
+ public:
+  Polyline() = default;
+  explicit Polyline(std::vector<Vec2> points);  // throws std::invalid_argument if < 2 distinct points
+
+  const std::vector<Vec2>& points() const { return points_; }
+  const std::vector<double>& cumulative() const { return s_; }  // s_[i] = arc length at points_[i]
+  double length() const { return s_.empty() ? 0.0 : s_.back(); }
+  bool empty() const { return points_.empty(); }
+
+  Vec2 point_at(double s) const;
+  double heading_at(double s) const;  // yaw of the segment holding s
+  Pose2 pose_at(double s) const { return {point_at(s), heading_at(s)}; }
+  // Arc length of the point of the polyline closest to q (first one on ties).
+  double project(Vec2 q) const;
+  // Distance from q to the polyline.
+  double distance(Vec2 q) const;
+  // Points every `spacing` metres from s0 to s1 inclusive of s0 (for sight
+  // samples along a road); spacing > 0.
+  std::vector<Vec2> sample(double s0, double s1, double spacing) const;
+
+ private:
+  std::size_t segment_index(double s) const;  // i such that s_[i] <= s <= s_[i+1]
+  std::vector<Vec2> points_;
+  std::vector<double> s_;
+};
 
 }  // namespace efsim::sim

@@ -1,0 +1,74 @@
+// Visibility and detection rays over sim::World (see raycaster.h).
+#include "sim/raycaster.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace efsim::sim {
+
+void RaycasterParams::validate() const {
+  if (!(detection_range > 0) || !std::isfinite(detection_range))
+    throw std::invalid_argument("RaycasterParams.detection_range must be > 0, got " + std::to_string(detection_range));
+  if (!(corner_inset >= 0) || !std::isfinite(corner_inset))
+    throw std::invalid_argument("RaycasterParams.corner_inset must be >= 0, got " + std::to_string(corner_inset));
+}
+
+Raycaster::Raycaster(const World& world, RaycasterParams params) : world_(&world), params_(params) {
+  params_.validate();
+}
+
+Visibility Raycaster::visibility(const Eye& eye, std::span<const Vec2> samples, std::vector<SightRay>* rays) const {
+  const int mask = params_.vehicles_block_visibility ? RayMask::all : RayMask::occluders;
+  Visibility v;
+  v.total = static_cast<int>(samples.size());
+  if (rays) {
+    rays->clear();
+    rays->reserve(samples.size());
+  }
+  for (const Vec2& q : samples) {
+    bool blocked;
+    if (rays) {
+      const RayHit h = world_->ray_test(eye.p, q, eye.z, mask, eye.self);
+      blocked = h.hit;
+      rays->push_back({eye.p, q, blocked, h.point});
+    } else {
+      blocked = world_->ray_blocked(eye.p, q, eye.z, mask, eye.self);
+    }
+    v.visible += blocked ? 0 : 1;
+  }
+  rays_cast_ += v.total;
+  v.fraction = v.total > 0 ? static_cast<double>(v.visible) / v.total : 0.0;
+  return v;
+}
+
+bool Raycaster::perceives(const Eye& eye, int target, SightRay* ray) const {
+  const OrientedBox& b = world_->box(target);
+  if ((b.pose.p - eye.p).norm() > params_.detection_range) return false;
+  // Aim at the centre first (the usual clear case), then the corners pulled
+  // inside the box so a ray does not graze a neighbour sharing the edge.
+  const double hx = std::max(0.0, b.length / 2 - params_.corner_inset);
+  const double hy = std::max(0.0, b.width / 2 - params_.corner_inset);
+  const Vec2 f = b.pose.forward(), l = b.pose.left(), c = b.pose.p;
+  const Vec2 aims[5] = {c, c + f * hx + l * hy, c - f * hx + l * hy, c - f * hx - l * hy, c + f * hx - l * hy};
+  for (const Vec2& q : aims) {
+    ++rays_cast_;
+    if (ray) {
+      const RayHit h = world_->ray_test(eye.p, q, eye.z, RayMask::all, eye.self, target);
+      *ray = {eye.p, q, h.hit, h.point};
+      if (!h.hit) return true;
+    } else if (!world_->ray_blocked(eye.p, q, eye.z, RayMask::all, eye.self, target)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<int> Raycaster::perceived_rivals(const Eye& eye) const {
+  std::vector<int> out;
+  for (int id : world_->ids(BodyRole::rival))
+    if (perceives(eye, id)) out.push_back(id);
+  return out;
+}
+
+}  // namespace efsim::sim

@@ -1,0 +1,405 @@
+// The Bullet collision world behind sim::World. Every body is a btBoxShape
+// (half extents length/2, width/2, height/2) centred at z = height/2, so it
+// stands on the ground. Occluders are static, vehicles kinematic.
+#include "sim/world.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include <btBulletCollisionCommon.h>
+
+namespace efsim::sim {
+
+namespace {
+
+struct Body {
+  OrientedBox box;
+  double height = 0;
+  BodyRole role = BodyRole::rival;
+  int group = 0;  // RayMask bit of this body
+  std::unique_ptr<btBoxShape> shape;
+  std::unique_ptr<btCollisionObject> object;
+};
+
+btTransform to_transform(const Pose2& pose, double height) {
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(btVector3(btScalar(pose.p.x), btScalar(pose.p.y), btScalar(height / 2)));
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(pose.yaw)));
+  return t;
+}
+
+bool is_occluder_role(BodyRole r) { return r == BodyRole::parked_car || r == BodyRole::building; }
+
+const char* role_name(BodyRole r) {
+  switch (r) {
+    case BodyRole::ego: return "ego";
+    case BodyRole::rival: return "rival";
+    case BodyRole::parked_car: return "parked_car";
+    case BodyRole::building: return "building";
+  }
+  return "?";
+}
+
+void check_size(const OrientedBox& box, double height) {
+  auto bad = [](double v) { return !(v > 0) || !std::isfinite(v); };
+  if (bad(box.length)) throw std::invalid_argument("body length must be > 0, got " + std::to_string(box.length));
+  if (bad(box.width)) throw std::invalid_argument("body width must be > 0, got " + std::to_string(box.width));
+  if (bad(height)) throw std::invalid_argument("body height must be > 0, got " + std::to_string(height));
+  if (!std::isfinite(box.pose.p.x) || !std::isfinite(box.pose.p.y) || !std::isfinite(box.pose.yaw))
+    throw std::invalid_argument("body pose is not finite");
+}
+
+}  // namespace
+
+struct World::Impl {
+  std::unique_ptr<btDefaultCollisionConfiguration> config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btCollisionWorld> world;
+  std::vector<std::unique_ptr<Body>> bodies;  // index = id; null once removed
+
+  Impl()
+      : config(std::make_unique<btDefaultCollisionConfiguration>()),
+        dispatcher(std::make_unique<btCollisionDispatcher>(config.get())),
+        broadphase(std::make_unique<btDbvtBroadphase>()),
+        world(std::make_unique<btCollisionWorld>(dispatcher.get(), broadphase.get(), config.get())) {
+    // set_pose refreshes the AABB of what moved; nothing else ever moves.
+    world->setForceUpdateAllAabbs(false);
+  }
+  ~Impl() {
+    // Bullet objects must leave the world before the world (and its
+    // broadphase/dispatcher) go, in that order.
+    for (auto& b : bodies)
+      if (b) world->removeCollisionObject(b->object.get());
+    bodies.clear();
+    world.reset();
+    broadphase.reset();
+    dispatcher.reset();
+    config.reset();
+  }
+
+  const Body& get(int id) const {
+    if (id < 0 || id >= static_cast<int>(bodies.size()) || !bodies[id])
+      throw std::out_of_range("sim::World: no body with id " + std::to_string(id));
+    return *bodies[id];
+  }
+  Body& get(int id) { return const_cast<Body&>(static_cast<const Impl&>(*this).get(id)); }
+
+  // Shared filter of every ray method.
+  bool candidate(const Body& b, int id, double z, int mask, int ignore_a, int ignore_b) const {
+    return (b.group & mask) != 0 && id != ignore_a && id != ignore_b && b.height > z;
+  }
+};
+
+World::World() : impl_(std::make_unique<Impl>()) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+int World::add_body(const OrientedBox& box, double height, BodyRole role, bool is_static) {
+  check_size(box, height);
+  auto b = std::make_unique<Body>();
+  b->box = box;
+  b->height = height;
+  b->role = role;
+  b->group = is_static ? RayMask::occluders : RayMask::vehicles;
+  b->shape = std::make_unique<btBoxShape>(
+      btVector3(btScalar(box.length / 2), btScalar(box.width / 2), btScalar(height / 2)));
+  b->object = std::make_unique<btCollisionObject>();
+  b->object->setCollisionShape(b->shape.get());
+  b->object->setWorldTransform(to_transform(box.pose, height));
+  const int id = static_cast<int>(impl_->bodies.size());
+  b->object->setUserIndex(id);
+  if (is_static) {
+    b->object->setCollisionFlags(b->object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    // Occluders never touch each other: they only collide with vehicles.
+    impl_->world->addCollisionObject(b->object.get(), RayMask::occluders, RayMask::vehicles);
+  } else {
+    b->object->setCollisionFlags(b->object->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    b->object->setActivationState(DISABLE_DEACTIVATION);
+    impl_->world->addCollisionObject(b->object.get(), RayMask::vehicles, RayMask::all);
+  }
+  impl_->bodies.push_back(std::move(b));
+  return id;
+}
+
+int World::add_occluder(const OrientedBox& box, double height, BodyRole role) {
+  if (!is_occluder_role(role))
+    throw std::invalid_argument(std::string("add_occluder: role must be parked_car or building, got ") +
+                                role_name(role));
+  return add_body(box, height, role, true);
+}
+
+int World::add_vehicle(const OrientedBox& box, double height, BodyRole role) {
+  if (is_occluder_role(role))
+    throw std::invalid_argument(std::string("add_vehicle: role must be ego or rival, got ") + role_name(role));
+  return add_body(box, height, role, false);
+}
+
+void World::set_pose(int id, const Pose2& pose) {
+  Body& b = impl_->get(id);
+  if (!std::isfinite(pose.p.x) || !std::isfinite(pose.p.y) || !std::isfinite(pose.yaw))
+    throw std::invalid_argument("set_pose: pose of body " + std::to_string(id) + " is not finite");
+  b.box.pose = pose;
+  b.object->setWorldTransform(to_transform(pose, b.height));
+  // Bullet keeps the broadphase AABB until told: without this, rays and
+  // pairs would still see the body at its old place.
+  impl_->world->updateSingleAabb(b.object.get());
+}
+
+void World::remove(int id) {
+  impl_->get(id);  // throws for unknown ids
+  impl_->world->removeCollisionObject(impl_->bodies[id]->object.get());
+  impl_->bodies[id].reset();
+}
+
+bool World::alive(int id) const {
+  return id >= 0 && id < static_cast<int>(impl_->bodies.size()) && impl_->bodies[id] != nullptr;
+}
+const OrientedBox& World::box(int id) const { return impl_->get(id).box; }
+double World::height(int id) const { return impl_->get(id).height; }
+BodyRole World::role(int id) const { return impl_->get(id).role; }
+
+std::vector<int> World::ids() const {
+  std::vector<int> out;
+  for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i)
+    if (impl_->bodies[i]) out.push_back(i);
+  return out;
+}
+
+std::vector<int> World::ids(BodyRole role) const {
+  std::vector<int> out;
+  for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i)
+    if (impl_->bodies[i] && impl_->bodies[i]->role == role) out.push_back(i);
+  return out;
+}
+
+std::size_t World::size() const {
+  return static_cast<std::size_t>(
+      std::count_if(impl_->bodies.begin(), impl_->bodies.end(), [](const auto& b) { return b != nullptr; }));
+}
+
+// --- rays -------------------------------------------------------------------
+
+namespace {
+
+// Walks Bullet's DBVT broadphase along the ray and tests each candidate box
+// exactly in 2D (a horizontal ray hits an upright box iff its footprint does
+// and the box is taller than the ray).
+struct BroadphaseRay : btBroadphaseRayCallback {
+  const std::vector<std::unique_ptr<Body>>* bodies = nullptr;
+  Vec2 from, to;
+  double z = 0;
+  int mask = 0, ignore_a = -1, ignore_b = -1;
+  bool any = false;  // stop at the first hit (ray_blocked)
+  double best = 2;   // entry fraction of the closest hit so far
+  int best_id = -1;
+
+  BroadphaseRay(const btVector3& f, const btVector3& t) {
+    btVector3 dir = t - f;
+    dir.normalize();
+    for (int i = 0; i < 3; ++i) {
+      m_rayDirectionInverse[i] = dir[i] == btScalar(0) ? btScalar(BT_LARGE_FLOAT) : btScalar(1) / dir[i];
+      m_signs[i] = m_rayDirectionInverse[i] < 0.0;
+    }
+    m_lambda_max = dir.dot(t - f);
+  }
+
+  bool process(const btBroadphaseProxy* proxy) override {
+    if (any && best_id >= 0) return false;
+    const auto* obj = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    const int id = obj->getUserIndex();
+    const Body& b = *(*bodies)[id];
+    if ((b.group & mask) == 0 || id == ignore_a || id == ignore_b || !(b.height > z)) return true;
+    const double t = segment_box_entry(from, to, b.box);
+    if (t >= 0 && (t < best || (t == best && id < best_id))) {
+      best = t;
+      best_id = id;
+    }
+    return true;
+  }
+};
+
+// btCollisionWorld::rayTest with our filters; `any` makes Bullet stop early
+// (a closest fraction of 0 ends the broadphase walk).
+struct BulletRay : btCollisionWorld::ClosestRayResultCallback {
+  const std::vector<std::unique_ptr<Body>>* bodies = nullptr;
+  double z = 0;
+  int mask = 0, ignore_a = -1, ignore_b = -1;
+  bool any = false;
+  BulletRay(const btVector3& f, const btVector3& t) : ClosestRayResultCallback(f, t) {}
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    const auto* obj = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    const int id = obj->getUserIndex();
+    const Body& b = *(*bodies)[id];
+    return (b.group & mask) != 0 && id != ignore_a && id != ignore_b && b.height > z;
+  }
+  btScalar addSingleResult(btCollisionWorld::LocalRayResult& r, bool normal_in_world) override {
+    const btScalar f = ClosestRayResultCallback::addSingleResult(r, normal_in_world);
+    if (any) m_closestHitFraction = 0;
+    return f;
+  }
+};
+
+}  // namespace
+
+RayHit World::ray_test(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int ignore_b) const {
+  RayHit hit;
+  double frac = 2;
+  int id = -1;
+  switch (ray_method_) {
+    case RayMethod::broadphase_analytic: {
+      const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
+      BroadphaseRay cb(f, t);
+      cb.bodies = &impl_->bodies;
+      cb.from = from, cb.to = to, cb.z = z, cb.mask = mask, cb.ignore_a = ignore_a, cb.ignore_b = ignore_b;
+      impl_->broadphase->rayTest(f, t, cb);
+      frac = cb.best, id = cb.best_id;
+      break;
+    }
+    case RayMethod::bullet: {
+      const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
+      BulletRay cb(f, t);
+      cb.bodies = &impl_->bodies;
+      cb.z = z, cb.mask = mask, cb.ignore_a = ignore_a, cb.ignore_b = ignore_b;
+      impl_->world->rayTest(f, t, cb);
+      if (cb.hasHit()) frac = cb.m_closestHitFraction, id = cb.m_collisionObject->getUserIndex();
+      break;
+    }
+    case RayMethod::brute_force: {
+      for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
+        const auto& b = impl_->bodies[i];
+        if (!b || !impl_->candidate(*b, i, z, mask, ignore_a, ignore_b)) continue;
+        const double e = segment_box_entry(from, to, b->box);
+        if (e >= 0 && e < frac) frac = e, id = i;
+      }
+      break;
+    }
+  }
+  if (id >= 0) {
+    hit.hit = true;
+    hit.id = id;
+    hit.fraction = frac;
+    hit.point = from + (to - from) * frac;
+  } else {
+    hit.point = to;
+  }
+  return hit;
+}
+
+bool World::ray_blocked(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int ignore_b) const {
+  switch (ray_method_) {
+    case RayMethod::broadphase_analytic: {
+      const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
+      BroadphaseRay cb(f, t);
+      cb.bodies = &impl_->bodies;
+      cb.from = from, cb.to = to, cb.z = z, cb.mask = mask, cb.ignore_a = ignore_a, cb.ignore_b = ignore_b;
+      cb.any = true;
+      impl_->broadphase->rayTest(f, t, cb);
+      return cb.best_id >= 0;
+    }
+    case RayMethod::bullet: {
+      const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
+      BulletRay cb(f, t);
+      cb.bodies = &impl_->bodies;
+      cb.z = z, cb.mask = mask, cb.ignore_a = ignore_a, cb.ignore_b = ignore_b;
+      cb.any = true;
+      impl_->world->rayTest(f, t, cb);
+      return cb.hasHit();
+    }
+    case RayMethod::brute_force:
+      for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
+        const auto& b = impl_->bodies[i];
+        if (b && impl_->candidate(*b, i, z, mask, ignore_a, ignore_b) && segment_box_entry(from, to, b->box) >= 0)
+          return true;
+      }
+      return false;
+  }
+  return false;
+}
+
+// --- contacts and distances -------------------------------------------------
+
+std::vector<Contact> World::contacts() {
+  impl_->world->performDiscreteCollisionDetection();
+  std::vector<Contact> out;
+  btDispatcher* d = impl_->world->getDispatcher();
+  for (int m = 0; m < d->getNumManifolds(); ++m) {
+    const btPersistentManifold* man = d->getManifoldByIndexInternal(m);
+    double depth = -1;
+    for (int k = 0; k < man->getNumContacts(); ++k) {
+      const double dist = man->getContactPoint(k).getDistance();
+      if (dist <= 0) depth = std::max(depth, -dist);
+    }
+    if (depth < 0) continue;
+    int a = man->getBody0()->getUserIndex(), b = man->getBody1()->getUserIndex();
+    if (a > b) std::swap(a, b);
+    out.push_back({a, b, impl_->get(a).role, impl_->get(b).role, depth});
+  }
+  std::sort(out.begin(), out.end(), [](const Contact& x, const Contact& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  out.erase(std::unique(out.begin(), out.end(), [](const Contact& x, const Contact& y) {
+              return x.a == y.a && x.b == y.b;
+            }),
+            out.end());
+  return out;
+}
+
+Nearest World::nearest_center(int from, BodyRole role) const {
+  const Vec2 c = impl_->get(from).box.pose.p;
+  Nearest n;
+  for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
+    const auto& b = impl_->bodies[i];
+    if (!b || i == from || b->role != role) continue;
+    const double d = (b->box.pose.p - c).norm();
+    if (d < n.distance) n = {i, d};
+  }
+  return n;
+}
+
+Nearest World::nearest_gap(int from, BodyRole role) const {
+  const OrientedBox& me = impl_->get(from).box;
+  Nearest n;
+  for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
+    const auto& b = impl_->bodies[i];
+    if (!b || i == from || b->role != role) continue;
+    const double d = gap(me, b->box);
+    if (d < n.distance) n = {i, d};
+  }
+  return n;
+}
+
+std::vector<BodySnapshot> World::bodies(BodyRole role) const {
+  std::vector<BodySnapshot> out;
+  for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
+    const auto& b = impl_->bodies[i];
+    if (!b || b->role != role) continue;
+    BodySnapshot s;
+    s.id = i;
+    s.role = b->role;
+    s.box = b->box;
+    s.height = b->height;
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<BodySnapshot> World::bodies() const {
+  std::vector<BodySnapshot> out;
+  for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
+    const auto& b = impl_->bodies[i];
+    if (!b) continue;
+    BodySnapshot s;
+    s.id = i;
+    s.role = b->role;
+    s.box = b->box;
+    s.height = b->height;
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace efsim::sim
