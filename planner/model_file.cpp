@@ -125,6 +125,12 @@ std::string row_label(int s, int a) {
 
 }  // namespace
 
+bool same_params(const StopUncontrolledParams& a, const StopUncontrolledParams& b) {
+  for (const auto& f : kParamFields)
+    if (a.*(f.member) != b.*(f.member)) return false;
+  return true;
+}
+
 ModelFile ModelFile::learned(const std::string& env, const TransitionCounts& counts, double prior_count,
                              const StopUncontrolledParams& params) {
   ModelFile m;

@@ -51,6 +51,9 @@ struct ModelFile {
                            double prior_count = 2000, const StopUncontrolledParams& params = {});
 };
 
+// Field-by-field equality of the prior parameters (sources of a filter must agree).
+bool same_params(const StopUncontrolledParams& a, const StopUncontrolledParams& b);
+
 // The model's transition table T[a].row(s): for learned, the posterior mean
 // (needs the prior model; pass it to avoid rebuilding it), for filtered, T.
 std::vector<SparseRows> transition_table(const ModelFile& model);
