@@ -24,6 +24,7 @@ class BeliefUpdater {
  private:
   const Pomdp* pomdp_;
   std::vector<SparseRows> T_by_next_;  // per action, row s': (s, T(s'|s,a))
+  std::vector<SparseRows> Z_by_obs_;   // per action, row o: (s', Z(o|s',a))
 };
 
 }  // namespace efsim::planner

@@ -4,6 +4,8 @@
 #include <array>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "planner/factored_space.h"
 #include "planner/pomdp.h"
 
@@ -60,5 +62,12 @@ struct StopUncontrolledParams {
 // T, Z and R built from the parameters; state k is StateTuple::from_index(k),
 // state names like "at-before-no-normal-yes".
 Pomdp make_stop_uncontrolled(const StopUncontrolledParams& params = {});
+
+// JSON form of the parameters: an object whose keys are the field names above
+// ("discount", "pos_stays", ..., "reward_edge_occluded"); missing keys keep the
+// SPEC default, an unknown key or a non-number throws std::invalid_argument
+// naming the key, and the result is validated (found by ADL for nlohmann::json).
+void to_json(nlohmann::json& j, const StopUncontrolledParams& p);
+void from_json(const nlohmann::json& j, StopUncontrolledParams& p);
 
 }  // namespace efsim::planner
