@@ -1,0 +1,52 @@
+// Cameras for snapshots: a top-down orthographic view framing the junction
+// and a perspective chase view behind and above the ego. A camera is one
+// view-projection matrix (column-major, as GL loads it) plus the image size;
+// project() maps a world point to a pixel with the same matrix GL uses, so
+// tests and text labels land where GL drew.
+#pragma once
+#include <array>
+
+#include "sim/geometry.h"
+#include "sim/snapshot.h"
+
+namespace efsim::render {
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+};
+
+using Mat4 = std::array<double, 16>;  // column-major: m[col*4 + row]
+
+Mat4 mat_mul(const Mat4& a, const Mat4& b);
+Mat4 ortho(double left, double right, double bottom, double top, double near, double far);
+Mat4 perspective(double fovy_rad, double aspect, double near, double far);
+Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up);
+
+struct Pixel {
+  double x = 0, y = 0;   // image coordinates, origin top-left, y down
+  double depth = 0;      // NDC depth in [-1, 1] when inside the view volume
+  bool in_front = true;  // false when the point is behind a perspective camera
+};
+
+struct Camera {
+  Mat4 view_proj{};
+  int width = 0, height = 0;
+  Pixel project(Vec3 world) const;
+  Pixel project(sim::Vec2 ground) const { return project(Vec3{ground.x, ground.y, 0}); }
+};
+
+// Centred on the junction box, showing at least ±scene.extent metres on the
+// shorter image side (the longer side shows more, keeping square pixels).
+// North (+y) is up, east (+x) is right.
+Camera topdown_camera(const sim::StaticScene& scene, int width, int height);
+
+struct ChaseOptions {
+  double distance_behind = 14;  // metres behind the ego's reference point
+  double height = 7;            // metres above the ground
+  double look_ahead = 12;       // the camera looks at this point ahead of the ego
+  double fovy_deg = 55;
+  double near = 0.5, far = 400;
+};
+Camera chase_camera(const sim::Pose2& ego, int width, int height, const ChaseOptions& options = {});
+
+}  // namespace efsim::render
