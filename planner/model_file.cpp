@@ -380,6 +380,23 @@ ModelFile load_model(const std::string& path) {
   return model_from_json_text(ss.str(), path);
 }
 
+StopUncontrolledParams load_params_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    const std::size_t upto = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const auto line = 1 + std::count(text.begin(), text.begin() + upto, '\n');
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": malformed JSON");
+  }
+  return Reader(path).params(j);
+}
+
 Pomdp load_model_pomdp(const std::string& path) { return to_pomdp(load_model(path)); }
 
 }  // namespace efsim::planner

@@ -70,6 +70,10 @@ std::string model_to_json_text(const ModelFile& model);  // byte-identical for t
 // to 1 (1e-9), NaN, s/a/s' out of range.
 ModelFile model_from_json_text(const std::string& text, const std::string& source_name);
 
+// A JSON object of StopUncontrolledParams fields (missing keys keep the SPEC
+// default; unknown keys, non-numbers and invalid values are errors naming them).
+StopUncontrolledParams load_params_file(const std::string& path);
+
 void save_model(const std::string& path, const ModelFile& model);  // atomic: tmp + rename
 ModelFile load_model(const std::string& path);
 Pomdp load_model_pomdp(const std::string& path);  // load_model + to_pomdp
