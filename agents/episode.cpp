@@ -1,0 +1,235 @@
+// The closed-loop episode runner (see episode.h).
+#include "agents/episode.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "agents/ego.h"
+#include "agents/random.h"
+#include "agents/traffic.h"
+#include "sim/world.h"
+
+namespace efsim::agents {
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::goal: return "goal";
+    case Outcome::collision: return "collision";
+    case Outcome::deadlock: return "deadlock";
+    case Outcome::timeout: return "timeout";
+  }
+  return "?";
+}
+
+EgoPolicy parse_ego_policy(const std::string& name) {
+  if (name == "modia") return EgoPolicy::modia;
+  if (name == "always-go") return EgoPolicy::always_go;
+  throw std::invalid_argument("policy: unknown ego policy '" + name + "' (want modia or always-go)");
+}
+const char* ego_policy_name(EgoPolicy p) { return p == EgoPolicy::modia ? "modia" : "always-go"; }
+
+sim::StaticScene static_scene(const Scenario& sc, const std::string& visibility) {
+  sim::StaticScene s;
+  for (const auto& l : sc.lanes) s.lanes.push_back({l.centerline, l.width});
+  s.stop_line_a = sc.stop_line_a;
+  s.stop_line_b = sc.stop_line_b;
+  s.junction = sc.junction;
+  int id = 0;
+  for (const auto& o : sc.occluders) {
+    if (o.visibility != visibility) continue;
+    sim::BodySnapshot b;
+    b.id = id++;
+    b.role = o.role;
+    b.box = o.box;
+    b.height = o.height;
+    s.occluders.push_back(b);
+  }
+  s.ego_route = sc.ego_route().points;
+  s.extent = 60;
+  return s;
+}
+
+namespace {
+
+// Arc length at which the route crosses the stop line segment.
+double stop_line_s(const sim::Polyline& route, sim::Vec2 a, sim::Vec2 b) {
+  const auto& pts = route.points();
+  const auto& cum = route.cumulative();
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const sim::Vec2 p = pts[i], r = pts[i + 1] - pts[i], q = a, d = b - a;
+    const double den = r.cross(d);
+    if (std::abs(den) < 1e-12) continue;
+    const double t = (q - p).cross(d) / den, u = (q - p).cross(r) / den;
+    if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return cum[i] + t * r.norm();
+  }
+  throw std::invalid_argument("ego route '" + std::string("route") + "' does not cross the stop line");
+}
+
+}  // namespace
+
+EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint64_t seed,
+                          const planner::Pomdp& model, const planner::QmdpPolicy& policy,
+                          const EpisodeOptions& options, StepObserver* observer) {
+  Rng rng = episode_rng(seed, env.name);
+  sim::World world;
+  for (const auto& o : sc.occluders)
+    if (o.visibility == env.visibility) world.add_occluder(o.box, o.height, o.role);
+
+  const sim::Polyline route(sc.ego_route().points);
+  Ego ego(sc.ego, sc.modia.stop_hold_s, route, stop_line_s(route, sc.stop_line_a, sc.stop_line_b));
+  const int ego_id = world.add_vehicle(ego.footprint(), sc.ego.height_m, sim::BodyRole::ego);
+  Traffic traffic(sc, env.behavior, env.density.vehicles, world);
+  traffic.spawn_initial(rng, {ego_id, ego.footprint(), ego.speed()});
+  Perception perception(sc, world, traffic, ego, ego_id);
+  planner::ModiaConfig mc;
+  mc.drop_after_unseen_s = sc.modia.drop_after_unseen_s;
+  mc.stop_hold_s = sc.modia.stop_hold_s;
+  planner::Modia modia(model, policy, mc);
+
+  EpisodeResult res;
+  res.env = env.name;
+  res.seed = seed;
+  res.history.env = env.name;
+  res.history.seed = seed;
+  const double dt = sc.episode.dt_s;
+  const int max_steps = static_cast<int>(std::ceil(sc.episode.max_time_s / dt - 1e-9));
+  const sim::Vec2 goal = route.points().back();
+  res.trace.reserve(max_steps);
+  res.history.steps.reserve(max_steps);
+
+  sim::StaticScene scene;
+  if (observer) scene = static_scene(sc, env.visibility);
+  const int behavior_index = [&] {
+    for (std::size_t i = 0; i < sc.behaviors.size(); ++i)
+      if (sc.behaviors[i].name == env.behavior.name) return static_cast<int>(i);
+    return -1;
+  }();
+
+  double min_dist = std::numeric_limits<double>::infinity();
+  double slow_for = 0;
+  planner::Action prev = planner::Action::stop;
+  res.outcome = Outcome::timeout;
+  std::vector<planner::DcInput> inputs;
+  int k = 0;
+  for (; k < max_steps; ++k) {
+    const double t = k * dt;
+    const Percept percept = perception.sense(ego, rng, options.record_rays && observer);
+    const bool released = ego.released();
+    inputs.clear();
+    for (const auto& r : percept.rivals) inputs.push_back({r.id, r.observation});
+    planner::ModiaDecision decision;
+    planner::Action wanted;
+    if (options.policy == EgoPolicy::modia) {
+      decision = modia.step(t, prev, inputs, released);
+      wanted = decision.action;
+    } else {
+      wanted = released ? planner::Action::go : planner::Action::stop;
+      decision.action = wanted;
+      decision.planned = planner::Action::go;
+      decision.reason = released ? planner::DecisionReason::no_dc : planner::DecisionReason::stop_sign_rule;
+    }
+    const planner::Action applied = ego.apply(wanted, dt);
+    const sim::OrientedBox ego_box = ego.footprint();
+    world.set_pose(ego_id, ego_box.pose);
+    traffic.step(t, dt, rng, {ego_id, ego_box, ego.speed()});
+
+    res.metrics.discomfort += std::abs(ego.accel()) * dt;
+    double nearest = std::numeric_limits<double>::infinity();
+    bool collided = false;
+    for (const auto& r : traffic.rivals()) {
+      const double d = (r.box.pose.p - ego_box.pose.p).norm();
+      nearest = std::min(nearest, d);
+      if (d < 0.5 * (r.box.length + ego_box.length) + 0.5 * (r.box.width + ego_box.width) &&
+          sim::overlaps(r.box, ego_box))
+        collided = true;
+    }
+    min_dist = std::min(min_dist, nearest);
+
+    planner::HistoryStep hs;
+    hs.applied = applied;
+    for (const auto& r : percept.rivals) hs.observations.push_back({r.id, r.observation});
+    res.history.steps.push_back(std::move(hs));
+
+    TraceRow row;
+    row.t = (k + 1) * dt;
+    const sim::Pose2 c = ego.center();
+    row.x = c.p.x;
+    row.y = c.p.y;
+    row.yaw = c.yaw;
+    row.speed = ego.speed();
+    row.accel = ego.accel();
+    row.ego_pos = percept.ego_position;
+    row.action = applied;
+    row.visibility = percept.visibility;
+    row.num_dcs = options.policy == EgoPolicy::modia ? static_cast<int>(modia.components().size()) : 0;
+    row.nearest_rival_distance = nearest;
+    res.trace.push_back(row);
+
+    if (observer) {
+      sim::Snapshot snap;
+      snap.t = t;
+      snap.visibility = percept.visibility;
+      snap.rays = percept.rays;
+      sim::BodySnapshot eb;
+      eb.id = ego_id;
+      eb.role = sim::BodyRole::ego;
+      eb.box = ego_box;
+      eb.height = sc.ego.height_m;
+      eb.speed = ego.speed();
+      snap.vehicles.push_back(eb);
+      for (const auto& r : traffic.rivals()) {
+        sim::BodySnapshot b;
+        b.id = r.id;
+        b.role = sim::BodyRole::rival;
+        b.box = r.box;
+        b.height = sc.traffic.rival_height_m;
+        b.behavior = behavior_index;
+        b.speed = r.speed;
+        for (const auto& p : percept.rivals) b.perceived = b.perceived || p.id == r.id;
+        snap.vehicles.push_back(b);
+      }
+      StepView v;
+      v.step = k;
+      v.t = t;
+      v.scene = &scene;
+      v.first = k == 0;
+      v.snapshot = &snap;
+      v.ego = &ego.state();
+      v.ego_position = percept.ego_position;
+      v.percept = &percept;
+      v.decision = &decision;
+      v.components = &modia.components();
+      v.released = released;
+      v.applied = applied;
+      observer->on_step(v);
+    }
+    prev = applied;
+
+    if (collided) {
+      res.metrics.collisions = 1;
+      res.outcome = Outcome::collision;
+      ++k;
+      break;
+    }
+    if ((c.p - goal).norm() <= sc.episode.goal_radius_m) {
+      res.outcome = Outcome::goal;
+      ++k;
+      break;
+    }
+    slow_for = ego.speed() < sc.episode.deadlock_speed_mps ? slow_for + dt : 0;
+    if (slow_for >= sc.episode.deadlock_time_s - 1e-9) {
+      res.outcome = Outcome::deadlock;
+      ++k;
+      break;
+    }
+  }
+  res.metrics.total_time = k * dt;
+  res.metrics.min_distance = min_dist;
+  res.metrics.collision_risk = std::isfinite(min_dist) && min_dist > 0 ? 1.0 / min_dist : 0.0;
+  res.metrics.time_taken = ego.released() ? res.metrics.total_time - ego.release_time() : 0.0;
+  return res;
+}
+
+}  // namespace efsim::agents

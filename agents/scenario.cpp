@@ -1,0 +1,49 @@
+// Environment selection over a scenario's presets.
+#include "agents/scenario.h"
+
+#include <stdexcept>
+
+namespace efsim::agents {
+
+const RouteDesc& Scenario::ego_route() const {
+  for (const auto& r : ego_routes)
+    if (r.id == ego.route) return r;
+  throw std::invalid_argument("ego: route '" + ego.route + "' is not an ego route of the world");
+}
+
+EnvSelection select_environment(const Scenario& scenario, const std::string& name) {
+  const auto bad = [&](const std::string& why) {
+    return std::invalid_argument("unknown environment '" + name +
+                                 "': want VIS-DENSITY-BEHAVIOR, e.g. no-low-normal (" + why + ")");
+  };
+  const auto d1 = name.find('-');
+  const auto d2 = d1 == std::string::npos ? d1 : name.find('-', d1 + 1);
+  if (d2 == std::string::npos || name.find('-', d2 + 1) != std::string::npos)
+    throw bad("not three parts");
+  EnvSelection env;
+  env.name = name;
+  env.visibility = name.substr(0, d1);
+  const std::string dens = name.substr(d1 + 1, d2 - d1 - 1), beh = name.substr(d2 + 1);
+  bool vis_ok = false;
+  for (const auto& v : scenario.visibilities) vis_ok = vis_ok || v == env.visibility;
+  if (!vis_ok) throw bad("bad visibility '" + env.visibility + "'");
+  bool found = false;
+  for (const auto& d : scenario.densities)
+    if (d.name == dens) env.density = d, found = true;
+  if (!found) throw bad("bad density '" + dens + "'");
+  found = false;
+  for (const auto& b : scenario.behaviors)
+    if (b.name == beh) env.behavior = b, found = true;
+  if (!found) throw bad("bad behavior '" + beh + "'");
+  return env;
+}
+
+std::vector<std::string> environment_names(const Scenario& scenario) {
+  std::vector<std::string> out;
+  for (const auto& v : scenario.visibilities)
+    for (const auto& d : scenario.densities)
+      for (const auto& b : scenario.behaviors) out.push_back(v + "-" + d.name + "-" + b.name);
+  return out;
+}
+
+}  // namespace efsim::agents

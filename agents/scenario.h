@@ -1,0 +1,156 @@
+// The plain-data description of a world (what a world file says): roads,
+// junction, stop line, ego route, rival routes, occluders tagged by
+// visibility variant, density and behavior presets, perception, ego, episode
+// and MODIA settings. worlds/ fills it from XML; agents/ drives it. Every
+// default below is the documented default of the world file
+// (worlds/README.md); the shipped worlds/t_intersection.xml spells them all.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "sim/geometry.h"
+#include "sim/snapshot.h"
+
+namespace efsim::agents {
+
+// A lane: a centre line (for drawing and sight samples) and its width.
+struct LaneDesc {
+  std::string id;
+  std::vector<sim::Vec2> centerline;
+  double width = 3.5;    // m
+  bool through = false;  // part of the through road: sight samples are taken along it
+};
+
+// A path a vehicle follows, as a dense polyline (arcs already sampled).
+struct RouteDesc {
+  std::string id;
+  std::vector<sim::Vec2> points;
+  double weight = 1.0;   // relative probability of a (re)spawned rival taking it
+  double width = 2.8;    // m, corridor: a rival reacts to what overlaps this band along its path
+};
+
+// A static body that hides the road: a parked car or a building.
+struct OccluderDesc {
+  sim::BodyRole role = sim::BodyRole::building;
+  sim::OrientedBox box;
+  double height = 10.0;          // m
+  std::string visibility = "no"; // the visibility variant in which it is present
+};
+
+struct DensityPreset {
+  std::string name;  // low | med | high
+  int vehicles = 5;  // rivals kept alive within the traffic radius
+};
+
+// One driver behavior: desired speed range and IDM parameters.
+struct BehaviorPreset {
+  std::string name;                  // cautious | normal | aggressive
+  double speed_min_kmh = 20, speed_max_kmh = 25;
+  double headway_s = 1.5;            // IDM time headway T
+  double min_gap_m = 2.0;            // IDM jam distance s0
+  double accel_mps2 = 1.5;           // IDM maximum acceleration a
+  double comfortable_braking_mps2 = 2.0;  // IDM comfortable deceleration b
+  double max_braking_mps2 = 6.0;     // hard limit on deceleration
+  double reaction_delay_s = 0.5;     // a new obstacle in the path is reacted to after this
+  double accel_exponent = 4.0;       // IDM delta
+};
+
+struct TrafficSettings {
+  double radius_m = 100;        // rivals are kept alive within this distance of the junction
+  double rival_length_m = 4.5;
+  double rival_width_m = 1.8;
+  double rival_height_m = 1.5;
+  double spawn_clearance_m = 3.0;  // free bumper-to-bumper space required around a spawn spot
+  int spawn_attempts = 200;        // random tries per rival at episode start
+  double lookahead_m = 80;         // how far along its path a rival looks for obstacles
+};
+
+struct PerceptionSettings {
+  double at_distance_m = 10.0;       // rival: "at" within this distance before the junction box
+  double ego_at_distance_m = 1.5;    // ego: "at" when its front is within this of the stop line (or past it)
+  double blocking_width_m = 2.0;     // blocking box in front of the ego: width
+  double blocking_length_m = 5.0;    //   length = this + blocking_speed_gain_s * ego speed
+  double blocking_speed_gain_s = 1.0;
+  double cautious_max_kmh = 15;      // measured speed <= this: cautious
+  double aggressive_min_kmh = 30;    // measured speed >= this: aggressive
+  double visibility_threshold = 0.4; // clr_line_of_sight = yes when visibility > this
+  double sensor_range_m = 50;        // rivals perceived within this distance (unobstructed ray)
+  double sample_spacing_m = 2.0;     // sight samples along the through road lanes
+  double sample_range_m = 50;        // ... within this distance of the junction centre
+  double eye_forward_m = 0.3;        // driver's eye relative to the ego's body centre
+  double eye_left_m = 0.4;
+  double eye_height_m = 1.2;
+  double position_noise_m = 0.3;     // σ of the measured rival position (per axis)
+  double speed_noise_mps = 0.5;      // σ of the measured rival speed
+};
+
+struct EgoSettings {
+  std::string route = "ego_left";    // id of the route the ego drives
+  double start_before_line_m = 10;   // front bumper distance before the stop line at t=0
+  double start_speed_kmh = 0;
+  double go_speed_kmh = 25;
+  double creep_speed_kmh = 5;        // edge
+  double approach_braking_mps2 = 2.5;  // comfortable stop at the line during the approach
+  double speed_gain = 2.0;           // 1/s, P-gain of the speed controller
+  double stopped_speed_mps = 0.05;   // below this the ego counts as stopped at the line
+  double stop_line_window_m = 1.0;   // ... when its front is at most this far before the line
+  double length_m = 4.5, width_m = 1.8, height_m = 1.5;
+  double wheelbase_m = 2.7;
+  double max_steer_rad = 0.6;
+  double max_steer_rate = 1.0;       // rad/s
+  double max_accel_mps2 = 2.5;
+  double max_braking_mps2 = 8.0;     // stop = full braking
+  double lookahead_base_m = 3.0;     // pure pursuit lookahead = base + gain * speed
+  double lookahead_gain_s = 0.5;
+};
+
+struct EpisodeSettings {
+  double dt_s = 0.05;
+  double max_time_s = 30;
+  double deadlock_speed_mps = 0.1;
+  double deadlock_time_s = 10;
+  double goal_radius_m = 4;
+};
+
+struct ModiaSettings {
+  double drop_after_unseen_s = 1.0;
+  double stop_hold_s = 1.5;
+};
+
+struct Scenario {
+  std::string name;
+  std::string source;              // the file it came from
+  std::vector<LaneDesc> lanes;
+  sim::OrientedBox junction;
+  sim::Vec2 stop_line_a, stop_line_b;
+  std::vector<RouteDesc> ego_routes;
+  std::vector<RouteDesc> rival_routes;
+  std::vector<OccluderDesc> occluders;
+  std::vector<std::string> visibilities{"no", "yes"};
+  std::vector<DensityPreset> densities;
+  std::vector<BehaviorPreset> behaviors;
+  TrafficSettings traffic;
+  PerceptionSettings perception;
+  EgoSettings ego;
+  EpisodeSettings episode;
+  ModiaSettings modia;
+
+  const RouteDesc& ego_route() const;  // throws std::invalid_argument if ego.route is unknown
+};
+
+// One environment of a scenario, named VIS-DENSITY-BEHAVIOR.
+struct EnvSelection {
+  std::string name;
+  std::string visibility;
+  DensityPreset density;
+  BehaviorPreset behavior;
+};
+
+// Throws std::invalid_argument "unknown environment 'x' ..." naming the bad part.
+EnvSelection select_environment(const Scenario& scenario, const std::string& name);
+// Every VIS-DENSITY-BEHAVIOR of the scenario, visibility outermost, then
+// density, then behavior, each in file order (for the shipped world this is
+// planner::all_environments()' order).
+std::vector<std::string> environment_names(const Scenario& scenario);
+
+}  // namespace efsim::agents

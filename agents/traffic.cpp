@@ -1,0 +1,209 @@
+// Rival traffic (see traffic.h).
+#include "agents/traffic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace efsim::agents {
+namespace {
+
+// Half extent of a box along unit axis `n`.
+double half_extent(const sim::OrientedBox& b, sim::Vec2 n) {
+  const sim::Vec2 f = b.pose.forward(), l = b.pose.left();
+  return std::abs(0.5 * b.length * f.dot(n)) + std::abs(0.5 * b.width * l.dot(n));
+}
+
+}  // namespace
+
+Traffic::Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int count, sim::World& world)
+    : scenario_(&scenario), behavior_(behavior), count_(count), world_(&world) {
+  for (const auto& r : scenario.rival_routes) {
+    routes_.emplace_back(r.points);
+    route_width_.push_back(r.width);
+    weights_.push_back(r.weight);
+  }
+  for (auto role : {sim::BodyRole::parked_car, sim::BodyRole::building})
+    for (int id : world.ids(role)) occluders_.push_back(world.box(id));
+}
+
+sim::OrientedBox Traffic::box_at(int route, double s) const {
+  sim::OrientedBox b;
+  b.pose = routes_[route].pose_at(s);
+  b.length = scenario_->traffic.rival_length_m;
+  b.width = scenario_->traffic.rival_width_m;
+  return b;
+}
+
+int Traffic::pick_route(Rng& rng) const {
+  double total = 0;
+  for (double w : weights_) total += w;
+  double u = uniform01(rng) * total;
+  for (std::size_t i = 0; i < weights_.size(); ++i) {
+    if (u < weights_[i]) return static_cast<int>(i);
+    u -= weights_[i];
+  }
+  return static_cast<int>(weights_.size()) - 1;
+}
+
+bool Traffic::spot_free(const sim::OrientedBox& box, const Obstacle& ego, double clearance) const {
+  const double reach = box.length + clearance + 6.0;
+  for (const auto& r : rivals_)
+    if ((r.box.pose.p - box.pose.p).norm() < reach && sim::gap(r.box, box) < clearance) return false;
+  if (ego.id >= 0 && sim::gap(ego.box, box) < clearance) return false;
+  for (const auto& o : occluders_)
+    if (sim::overlaps(o, box)) return false;
+  return true;
+}
+
+void Traffic::add_rival(int route, double s, double speed, double desired) {
+  Rival r;
+  r.route = route;
+  r.s = s;
+  r.speed = speed;
+  r.desired_speed = desired;
+  r.box = box_at(route, s);
+  r.id = world_->add_vehicle(r.box, scenario_->traffic.rival_height_m, sim::BodyRole::rival);
+  rivals_.push_back(std::move(r));
+}
+
+Leader Traffic::in_path(const Rival& r, const Obstacle& o) const {
+  Leader none;
+  const auto& path = routes_[r.route];
+  const double look = scenario_->traffic.lookahead_m;
+  const sim::Vec2 fwd = r.box.pose.forward();
+  const sim::Vec2 d = o.box.pose.p - r.box.pose.p;
+  const double reach = look + o.box.length;
+  if (d.x * d.x + d.y * d.y > reach * reach) return none;
+  if (d.dot(fwd) < 0) return none;  // behind the rival's centre
+  const double s_o = path.project(o.box.pose.p);
+  if (s_o <= r.s || s_o - r.s > look) return none;
+  const sim::Pose2 q = path.pose_at(s_o);
+  const sim::Vec2 t = q.forward(), n = q.left();
+  const double lateral = std::abs((o.box.pose.p - q.p).dot(n));
+  if (lateral > 0.5 * route_width_[r.route] + half_extent(o.box, n)) return none;
+  Leader l;
+  l.present = true;
+  l.gap = std::max(0.0, s_o - r.s - 0.5 * r.box.length - half_extent(o.box, t));
+  l.speed = std::max(0.0, o.speed * std::cos(o.box.pose.yaw - q.yaw));
+  return l;
+}
+
+void Traffic::spawn_initial(Rng& rng, const Obstacle& ego) {
+  const double clear = scenario_->traffic.spawn_clearance_m;
+  for (int k = 0; k < count_; ++k) {
+    for (int attempt = 0; attempt < scenario_->traffic.spawn_attempts; ++attempt) {
+      const int route = pick_route(rng);
+      const double s = uniform01(rng) * routes_[route].length();
+      const auto box = box_at(route, s);
+      if (!spot_free(box, ego, clear)) continue;
+      const double v0 = uniform(rng, behavior_.speed_min_kmh, behavior_.speed_max_kmh) / 3.6;
+      add_rival(route, s, v0, v0);
+      break;
+    }
+  }
+  // Start no faster than a close leader: nobody begins in an unavoidable crash.
+  for (auto& r : rivals_) {
+    for (const auto& o : rivals_) {
+      if (o.id == r.id) continue;
+      const Leader l = in_path(r, {o.id, o.box, o.speed});
+      if (l.present && l.gap < behavior_.min_gap_m + r.speed * behavior_.headway_s)
+        r.speed = std::min(r.speed, o.speed * 0.5);
+    }
+  }
+}
+
+void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
+  const std::size_t n = rivals_.size();
+  // Pass 1: every rival's obstacles in its corridor ahead (rivals and ego).
+  std::vector<std::vector<std::pair<int, Leader>>> found(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const Leader l = in_path(rivals_[i], {rivals_[j].id, rivals_[j].box, rivals_[j].speed});
+      if (l.present) found[i].push_back({static_cast<int>(j), l});
+    }
+  }
+  // Two rivals each in the other's path (crossing in the junction): the one
+  // farther from the other yields, so they never lock each other up.
+  auto has = [&](std::size_t i, std::size_t j) -> const Leader* {
+    for (const auto& [k, l] : found[i])
+      if (static_cast<std::size_t>(k) == j) return &l;
+    return nullptr;
+  };
+  std::vector<std::vector<char>> skip(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    skip[i].assign(found[i].size(), 0);
+    for (std::size_t f = 0; f < found[i].size(); ++f) {
+      const std::size_t j = static_cast<std::size_t>(found[i][f].first);
+      if (const Leader* back = has(j, i)) {
+        const double gi = found[i][f].second.gap, gj = back->gap;
+        const bool i_goes = gi < gj || (gi == gj && rivals_[i].id < rivals_[j].id);
+        if (i_goes) skip[i][f] = 1;
+      }
+    }
+  }
+  // Pass 2: IDM on the nearest obstacle noticed for at least the reaction delay.
+  std::vector<double> acc(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    Rival& r = rivals_[i];
+    std::vector<std::pair<int, Leader>> obstacles;
+    for (std::size_t f = 0; f < found[i].size(); ++f)
+      if (!skip[i][f]) obstacles.push_back({rivals_[found[i][f].first].id, found[i][f].second});
+    if (ego.id >= 0) {
+      const Leader l = in_path(r, ego);
+      if (l.present) obstacles.push_back({ego.id, l});
+    }
+    std::vector<std::pair<int, double>> noticed;
+    Leader lead;
+    for (const auto& [id, l] : obstacles) {
+      double since = r.fresh ? -std::numeric_limits<double>::infinity() : t;
+      for (const auto& [nid, ns] : r.noticed)
+        if (nid == id) since = ns;
+      noticed.push_back({id, since});
+      if (t - since + 1e-9 >= behavior_.reaction_delay_s && (!lead.present || l.gap < lead.gap)) lead = l;
+    }
+    r.noticed = std::move(noticed);
+    r.fresh = false;
+    acc[i] = idm_acceleration(behavior_, r.speed, r.desired_speed, lead);
+  }
+  // Pass 3: move, and retire rivals that left the area.
+  std::vector<Rival> kept;
+  kept.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Rival& r = rivals_[i];
+    const double v1 = std::max(0.0, r.speed + acc[i] * dt);
+    r.s += 0.5 * (r.speed + v1) * dt;
+    r.accel = (v1 - r.speed) / dt;
+    r.speed = v1;
+    if (r.s >= routes_[r.route].length()) {
+      world_->remove(r.id);
+      ++pending_;
+      continue;
+    }
+    r.box = box_at(r.route, r.s);
+    world_->set_pose(r.id, r.box.pose);
+    kept.push_back(std::move(r));
+  }
+  rivals_ = std::move(kept);
+  // Respawn at route entries when there is room (one try per pending rival per step).
+  const double clear = scenario_->traffic.spawn_clearance_m;
+  for (int k = pending_; k > 0; --k) {
+    const int route = pick_route(rng);
+    const double v0 = uniform(rng, behavior_.speed_min_kmh, behavior_.speed_max_kmh) / 3.6;
+    const auto box = box_at(route, 0.0);
+    if (!spot_free(box, ego, clear + v0 * behavior_.headway_s)) continue;
+    Rival probe;
+    probe.route = route;
+    probe.box = box;
+    double v = v0;
+    for (const auto& o : rivals_) {
+      const Leader l = in_path(probe, {o.id, o.box, o.speed});
+      if (l.present && l.gap < behavior_.min_gap_m + v0 * behavior_.headway_s * 2) v = std::min(v, o.speed);
+    }
+    add_rival(route, 0.0, v, v0);
+    --pending_;
+  }
+}
+
+}  // namespace efsim::agents

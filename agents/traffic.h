@@ -1,0 +1,78 @@
+// Rival traffic: the density's number of rivals spawned at random free spots
+// along the rival routes at episode start, moved by the IDM along their
+// paths (reacting, after their reaction delay, to other rivals and to the
+// ego when its footprint is in their lane corridor ahead; never to the stop
+// sign), and respawned at a route entry when they leave the traffic area.
+// Every rival is a kinematic body of the sim::World; its id is the body id
+// (a respawned rival is a new body with a new id).
+#pragma once
+#include <utility>
+#include <vector>
+
+#include "agents/driver_model.h"
+#include "agents/random.h"
+#include "agents/scenario.h"
+#include "sim/geometry.h"
+#include "sim/world.h"
+
+namespace efsim::agents {
+
+struct Rival {
+  int id = -1;            // sim::World body id
+  int route = 0;          // index into Traffic::routes()
+  double s = 0;           // arc length of the body centre along the route
+  double speed = 0;       // m/s
+  double desired_speed = 0;
+  double accel = 0;       // last applied
+  sim::OrientedBox box;   // current footprint
+  // Obstacles in the path and since when (the reaction delay starts there).
+  std::vector<std::pair<int, double>> noticed;
+  bool fresh = true;      // just spawned: already knows what is ahead
+};
+
+// Something a rival may have to react to.
+struct Obstacle {
+  int id = -1;
+  sim::OrientedBox box;
+  double speed = 0;
+};
+
+class Traffic {
+ public:
+  // `world` must outlive the Traffic; count rivals of `behavior`.
+  Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int count, sim::World& world);
+
+  // Places up to `count` rivals at random free spots (free of `ego` and the
+  // occluders by spawn_clearance_m); fewer if no free spot is found in
+  // spawn_attempts tries (reported by rivals().size()).
+  void spawn_initial(Rng& rng, const Obstacle& ego);
+  // One step of length dt at time t (before the step).
+  void step(double t, double dt, Rng& rng, const Obstacle& ego);
+
+  const std::vector<Rival>& rivals() const { return rivals_; }
+  const std::vector<sim::Polyline>& routes() const { return routes_; }
+  int pending() const { return pending_; }  // rivals waiting for a free entry
+
+  // The first obstacle in `r`'s corridor ahead (nearest gap), or nothing;
+  // exposed for tests. `ignore` lists obstacle ids to skip.
+  Leader in_path(const Rival& r, const Obstacle& o) const;
+
+ private:
+  sim::OrientedBox box_at(int route, double s) const;
+  int pick_route(Rng& rng) const;
+  bool spot_free(const sim::OrientedBox& box, const Obstacle& ego, double clearance) const;
+  void add_rival(int route, double s, double speed, double desired);
+
+  const Scenario* scenario_;
+  BehaviorPreset behavior_;
+  int count_;
+  sim::World* world_;
+  std::vector<sim::Polyline> routes_;
+  std::vector<double> route_width_;
+  std::vector<double> weights_;
+  std::vector<Rival> rivals_;
+  std::vector<sim::OrientedBox> occluders_;
+  int pending_ = 0;
+};
+
+}  // namespace efsim::agents

@@ -1,0 +1,381 @@
+// World XML -> agents::Scenario with strict validation: every element and
+// attribute is known, every number finite and in range, every error names
+// FILE:LINE, the element and the attribute.
+#include "worlds/world_file.h"
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace efsim::worlds {
+namespace {
+
+using agents::Scenario;
+using sim::Vec2;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One element being read: remembers which attributes were consumed so that
+// finish() can reject the unknown ones.
+class Elem {
+ public:
+  Elem(const tinyxml2::XMLElement* e, const std::string& file) : e_(e), file_(file) {}
+
+  std::string where() const { return file_ + ":" + std::to_string(e_->GetLineNum()) + ": "; }
+  [[noreturn]] void fail(const std::string& msg) const { throw std::runtime_error(where() + msg); }
+  std::string tag() const { return std::string("<") + e_->Name() + ">"; }
+  const tinyxml2::XMLElement* xml() const { return e_; }
+
+  bool has(const char* name) const { return e_->Attribute(name) != nullptr; }
+
+  std::string text(const char* name, const std::string& def, bool required = false) {
+    used_.insert(name);
+    const char* v = e_->Attribute(name);
+    if (!v) {
+      if (required) fail(tag() + ": missing attribute '" + name + "'");
+      return def;
+    }
+    return v;
+  }
+
+  double parse_number(const std::string& s, const char* name) const {
+    std::istringstream in(s);
+    in.imbue(std::locale::classic());
+    double v = 0;
+    std::string rest;
+    if (s.find_first_of("nN") != std::string::npos &&
+        (s.find("nan") != std::string::npos || s.find("NaN") != std::string::npos ||
+         s.find("NAN") != std::string::npos))
+      fail(tag() + " attribute '" + name + "': NaN is not allowed");
+    if (!(in >> v) || (in >> rest)) fail(tag() + " attribute '" + name + "': not a number '" + s + "'");
+    if (!std::isfinite(v)) fail(tag() + " attribute '" + name + "': must be finite, got '" + s + "'");
+    return v;
+  }
+
+  // A number in [lo, hi] (lo_open: > lo).
+  double num(const char* name, double def, double lo = -kInf, double hi = kInf, bool lo_open = false,
+             bool required = false) {
+    used_.insert(name);
+    const char* v = e_->Attribute(name);
+    if (!v) {
+      if (required) fail(tag() + ": missing attribute '" + name + "'");
+      return def;
+    }
+    const double x = parse_number(v, name);
+    if ((lo_open ? !(x > lo) : x < lo) || x > hi) {
+      std::ostringstream msg;
+      if (lo == 0 && hi == 1)
+        msg << tag() << " attribute '" << name << "': must be a probability in [0,1], got " << v;
+      else if (hi == kInf && lo_open)
+        msg << tag() << " attribute '" << name << "': must be > " << lo << ", got " << v;
+      else if (hi == kInf)
+        msg << tag() << " attribute '" << name << "': must be >= " << lo << ", got " << v;
+      else
+        msg << tag() << " attribute '" << name << "': must be in [" << lo << "," << hi << "], got " << v;
+      fail(msg.str());
+    }
+    return x;
+  }
+  double length(const char* name, double def, bool required = false) {  // > 0
+    return num(name, def, 0, kInf, true, required);
+  }
+  double nonneg(const char* name, double def) { return num(name, def, 0, kInf); }
+  double prob(const char* name, double def) { return num(name, def, 0, 1); }
+
+  bool flag(const char* name, bool def) {
+    const std::string v = text(name, def ? "true" : "false");
+    if (v == "true" || v == "1") return true;
+    if (v == "false" || v == "0") return false;
+    fail(tag() + " attribute '" + name + "': want true or false, got '" + v + "'");
+  }
+
+  std::vector<Vec2> points(const char* name) {
+    const std::string v = text(name, "", true);
+    std::vector<Vec2> out;
+    std::istringstream in(v);
+    std::string tok;
+    while (in >> tok) {
+      const auto comma = tok.find(',');
+      if (comma == std::string::npos) fail(tag() + " attribute '" + name + "': want 'x,y x,y ...', got '" + tok + "'");
+      out.push_back({parse_number(tok.substr(0, comma), name), parse_number(tok.substr(comma + 1), name)});
+    }
+    if (out.size() < 2) fail(tag() + " attribute '" + name + "': empty route/lane (needs at least 2 points)");
+    return out;
+  }
+
+  // Rejects every attribute no reader asked for.
+  void finish() const {
+    for (const auto* a = e_->FirstAttribute(); a; a = a->Next())
+      if (!used_.count(a->Name()))
+        fail(std::string("unknown attribute '") + a->Name() + "' on " + tag());
+  }
+
+  // Children, rejecting any element whose name is not in `allowed`.
+  std::vector<const tinyxml2::XMLElement*> children(std::initializer_list<const char*> allowed) const {
+    std::vector<const tinyxml2::XMLElement*> out;
+    for (const auto* c = e_->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      bool ok = false;
+      for (const char* n : allowed) ok = ok || std::string(n) == c->Name();
+      if (!ok)
+        throw std::runtime_error(file_ + ":" + std::to_string(c->GetLineNum()) + ": unknown element <" +
+                                 c->Name() + "> in " + tag());
+      out.push_back(c);
+    }
+    return out;
+  }
+
+ private:
+  const tinyxml2::XMLElement* e_;
+  const std::string& file_;
+  std::set<std::string> used_;
+};
+
+sim::OrientedBox read_box(Elem& e) {
+  sim::OrientedBox b;
+  b.pose.p = {e.num("x", 0, -kInf, kInf, false, true), e.num("y", 0, -kInf, kInf, false, true)};
+  b.pose.yaw = e.num("yaw", 0);
+  b.length = e.length("length", 0, true);
+  b.width = e.length("width", 0, true);
+  return b;
+}
+
+// A route: <point> then any mix of <point> and <arc> (arc from the previous
+// point to x,y around cx,cy, the shorter way, sampled every arc_step metres).
+agents::RouteDesc read_route(Elem& e, const std::string& file, double arc_step) {
+  agents::RouteDesc r;
+  r.id = e.text("id", "", true);
+  r.width = e.length("width", 3.5);
+  for (const auto* c : e.children({"point", "arc"})) {
+    Elem p(c, file);
+    const Vec2 q{p.num("x", 0, -kInf, kInf, false, true), p.num("y", 0, -kInf, kInf, false, true)};
+    if (std::string(c->Name()) == "arc") {
+      const Vec2 ctr{p.num("cx", 0, -kInf, kInf, false, true), p.num("cy", 0, -kInf, kInf, false, true)};
+      if (r.points.empty()) p.fail("<arc> needs a <point> before it");
+      const Vec2 a = r.points.back();
+      const double ra = (a - ctr).norm(), rb = (q - ctr).norm();
+      if (ra <= 0 || std::abs(ra - rb) > 0.01 * std::max(ra, rb))
+        p.fail("<arc>: start and end are not on one circle around (cx,cy) (radii " + std::to_string(ra) +
+               " and " + std::to_string(rb) + ")");
+      const double a0 = std::atan2(a.y - ctr.y, a.x - ctr.x);
+      double sweep = std::atan2(q.y - ctr.y, q.x - ctr.x) - a0;
+      while (sweep > std::numbers::pi) sweep -= 2 * std::numbers::pi;
+      while (sweep < -std::numbers::pi) sweep += 2 * std::numbers::pi;
+      const int n = std::max(2, static_cast<int>(std::ceil(std::abs(sweep) * ra / arc_step)));
+      for (int i = 1; i < n; ++i) {
+        const double ang = a0 + sweep * i / n;
+        r.points.push_back({ctr.x + ra * std::cos(ang), ctr.y + ra * std::sin(ang)});
+      }
+    }
+    p.finish();
+    r.points.push_back(q);
+  }
+  if (r.points.size() < 2) e.fail("<route id='" + r.id + "'>: empty route (needs at least 2 points)");
+  return r;
+}
+
+void read_behavior(Elem& e, agents::BehaviorPreset& b) {
+  b.name = e.text("name", "", true);
+  b.speed_min_kmh = e.length("speed_min_kmh", b.speed_min_kmh);
+  b.speed_max_kmh = e.length("speed_max_kmh", b.speed_max_kmh);
+  if (b.speed_max_kmh < b.speed_min_kmh) e.fail(e.tag() + " attribute 'speed_max_kmh': must be >= speed_min_kmh");
+  b.headway_s = e.nonneg("headway_s", b.headway_s);
+  b.min_gap_m = e.nonneg("min_gap_m", b.min_gap_m);
+  b.accel_mps2 = e.length("accel_mps2", b.accel_mps2);
+  b.comfortable_braking_mps2 = e.length("comfortable_braking_mps2", b.comfortable_braking_mps2);
+  b.max_braking_mps2 = e.length("max_braking_mps2", b.max_braking_mps2);
+  b.reaction_delay_s = e.nonneg("reaction_delay_s", b.reaction_delay_s);
+  b.accel_exponent = e.length("accel_exponent", b.accel_exponent);
+}
+
+void read_world(Elem& root, const std::string& file, Scenario& sc) {
+  sc.name = root.text("name", "world");
+  root.num("version", 1, 1, 1);
+  root.finish();
+  sc.visibilities.clear();
+  bool have_junction = false, have_stop = false;
+  for (const auto* c : root.children({"lanes", "junction", "stop_line", "routes", "occluders", "environments",
+                                      "traffic", "perception", "ego", "episode", "modia"})) {
+    Elem e(c, file);
+    const std::string n = c->Name();
+    if (n == "lanes") {
+      e.finish();
+      for (const auto* l : e.children({"lane"})) {
+        Elem le(l, file);
+        agents::LaneDesc lane;
+        lane.id = le.text("id", "", true);
+        lane.width = le.length("width", lane.width);
+        lane.through = le.flag("through", false);
+        lane.centerline = le.points("points");
+        le.finish();
+        sc.lanes.push_back(std::move(lane));
+      }
+    } else if (n == "junction") {
+      sc.junction = read_box(e);
+      e.finish();
+      have_junction = true;
+    } else if (n == "stop_line") {
+      sc.stop_line_a = {e.num("x1", 0, -kInf, kInf, false, true), e.num("y1", 0, -kInf, kInf, false, true)};
+      sc.stop_line_b = {e.num("x2", 0, -kInf, kInf, false, true), e.num("y2", 0, -kInf, kInf, false, true)};
+      if ((sc.stop_line_a - sc.stop_line_b).norm() <= 0) e.fail("<stop_line>: zero length");
+      e.finish();
+      have_stop = true;
+    } else if (n == "routes") {
+      const double arc_step = e.length("arc_step", 0.5);
+      e.finish();
+      for (const auto* r : e.children({"route"})) {
+        Elem re(r, file);
+        const std::string role = re.text("role", "rival");
+        if (role != "ego" && role != "rival") re.fail("<route> attribute 'role': want ego or rival, got '" + role + "'");
+        const double weight = re.prob("weight", 1.0);
+        auto route = read_route(re, file, arc_step);
+        route.weight = weight;
+        re.finish();
+        (role == "ego" ? sc.ego_routes : sc.rival_routes).push_back(std::move(route));
+      }
+    } else if (n == "occluders") {
+      const std::string vis = e.text("visibility", "no");
+      e.finish();
+      for (const auto* o : e.children({"building", "parked_car"})) {
+        Elem oe(o, file);
+        agents::OccluderDesc d;
+        d.role = std::string(o->Name()) == "building" ? sim::BodyRole::building : sim::BodyRole::parked_car;
+        d.box = read_box(oe);
+        d.height = oe.length("height", d.role == sim::BodyRole::building ? 10.0 : 1.5);
+        d.visibility = vis;
+        oe.finish();
+        sc.occluders.push_back(d);
+      }
+    } else if (n == "environments") {
+      e.finish();
+      for (const auto* x : e.children({"visibility", "density", "behavior"})) {
+        Elem xe(x, file);
+        const std::string xn = x->Name();
+        if (xn == "visibility") {
+          sc.visibilities.push_back(xe.text("name", "", true));
+        } else if (xn == "density") {
+          agents::DensityPreset d;
+          d.name = xe.text("name", "", true);
+          d.vehicles = static_cast<int>(xe.num("vehicles", 5, 0, 1000, false, true));
+          sc.densities.push_back(d);
+        } else {
+          agents::BehaviorPreset b;
+          read_behavior(xe, b);
+          sc.behaviors.push_back(b);
+        }
+        xe.finish();
+      }
+    } else if (n == "traffic") {
+      auto& t = sc.traffic;
+      t.radius_m = e.length("radius_m", t.radius_m);
+      t.rival_length_m = e.length("rival_length_m", t.rival_length_m);
+      t.rival_width_m = e.length("rival_width_m", t.rival_width_m);
+      t.rival_height_m = e.length("rival_height_m", t.rival_height_m);
+      t.spawn_clearance_m = e.nonneg("spawn_clearance_m", t.spawn_clearance_m);
+      t.spawn_attempts = static_cast<int>(e.num("spawn_attempts", t.spawn_attempts, 1, 1e6));
+      t.lookahead_m = e.length("lookahead_m", t.lookahead_m);
+      e.finish();
+    } else if (n == "perception") {
+      auto& p = sc.perception;
+      p.at_distance_m = e.nonneg("at_distance_m", p.at_distance_m);
+      p.ego_at_distance_m = e.nonneg("ego_at_distance_m", p.ego_at_distance_m);
+      p.blocking_width_m = e.length("blocking_width_m", p.blocking_width_m);
+      p.blocking_length_m = e.length("blocking_length_m", p.blocking_length_m);
+      p.blocking_speed_gain_s = e.nonneg("blocking_speed_gain_s", p.blocking_speed_gain_s);
+      p.cautious_max_kmh = e.nonneg("cautious_max_kmh", p.cautious_max_kmh);
+      p.aggressive_min_kmh = e.nonneg("aggressive_min_kmh", p.aggressive_min_kmh);
+      if (p.aggressive_min_kmh < p.cautious_max_kmh)
+        e.fail("<perception> attribute 'aggressive_min_kmh': must be >= cautious_max_kmh");
+      p.visibility_threshold = e.prob("visibility_threshold", p.visibility_threshold);
+      p.sensor_range_m = e.length("sensor_range_m", p.sensor_range_m);
+      p.sample_spacing_m = e.length("sample_spacing_m", p.sample_spacing_m);
+      p.sample_range_m = e.length("sample_range_m", p.sample_range_m);
+      p.eye_forward_m = e.num("eye_forward_m", p.eye_forward_m);
+      p.eye_left_m = e.num("eye_left_m", p.eye_left_m);
+      p.eye_height_m = e.length("eye_height_m", p.eye_height_m);
+      p.position_noise_m = e.nonneg("position_noise_m", p.position_noise_m);
+      p.speed_noise_mps = e.nonneg("speed_noise_mps", p.speed_noise_mps);
+      e.finish();
+    } else if (n == "ego") {
+      auto& g = sc.ego;
+      g.route = e.text("route", g.route);
+      g.start_before_line_m = e.nonneg("start_before_line_m", g.start_before_line_m);
+      g.start_speed_kmh = e.nonneg("start_speed_kmh", g.start_speed_kmh);
+      g.go_speed_kmh = e.length("go_speed_kmh", g.go_speed_kmh);
+      g.creep_speed_kmh = e.length("creep_speed_kmh", g.creep_speed_kmh);
+      g.approach_braking_mps2 = e.length("approach_braking_mps2", g.approach_braking_mps2);
+      g.speed_gain = e.length("speed_gain", g.speed_gain);
+      g.stopped_speed_mps = e.length("stopped_speed_mps", g.stopped_speed_mps);
+      g.stop_line_window_m = e.length("stop_line_window_m", g.stop_line_window_m);
+      g.length_m = e.length("length_m", g.length_m);
+      g.width_m = e.length("width_m", g.width_m);
+      g.height_m = e.length("height_m", g.height_m);
+      g.wheelbase_m = e.length("wheelbase_m", g.wheelbase_m);
+      g.max_steer_rad = e.num("max_steer_rad", g.max_steer_rad, 0, 1.5, true);
+      g.max_steer_rate = e.length("max_steer_rate", g.max_steer_rate);
+      g.max_accel_mps2 = e.length("max_accel_mps2", g.max_accel_mps2);
+      g.max_braking_mps2 = e.length("max_braking_mps2", g.max_braking_mps2);
+      g.lookahead_base_m = e.length("lookahead_base_m", g.lookahead_base_m);
+      g.lookahead_gain_s = e.nonneg("lookahead_gain_s", g.lookahead_gain_s);
+      e.finish();
+    } else if (n == "episode") {
+      auto& p = sc.episode;
+      p.dt_s = e.length("dt_s", p.dt_s);
+      p.max_time_s = e.length("max_time_s", p.max_time_s);
+      p.deadlock_speed_mps = e.nonneg("deadlock_speed_mps", p.deadlock_speed_mps);
+      p.deadlock_time_s = e.length("deadlock_time_s", p.deadlock_time_s);
+      p.goal_radius_m = e.length("goal_radius_m", p.goal_radius_m);
+      e.finish();
+    } else if (n == "modia") {
+      sc.modia.drop_after_unseen_s = e.nonneg("drop_after_unseen_s", sc.modia.drop_after_unseen_s);
+      sc.modia.stop_hold_s = e.nonneg("stop_hold_s", sc.modia.stop_hold_s);
+      e.finish();
+    }
+  }
+  const std::string top = file + ":" + std::to_string(root.xml()->GetLineNum()) + ": <world>: ";
+  if (!have_junction) throw std::runtime_error(top + "missing <junction>");
+  if (!have_stop) throw std::runtime_error(top + "missing <stop_line>");
+  if (sc.ego_routes.empty()) throw std::runtime_error(top + "no ego route (<route role=\"ego\">)");
+  if (sc.rival_routes.empty()) throw std::runtime_error(top + "no rival route");
+  if (sc.visibilities.empty()) sc.visibilities = {"no", "yes"};
+  if (sc.densities.empty()) throw std::runtime_error(top + "no <density> preset");
+  if (sc.behaviors.empty()) throw std::runtime_error(top + "no <behavior> preset");
+  bool ego_ok = false;
+  for (const auto& r : sc.ego_routes) ego_ok = ego_ok || r.id == sc.ego.route;
+  if (!ego_ok) throw std::runtime_error(top + "<ego> attribute 'route': no ego route '" + sc.ego.route + "'");
+}
+
+}  // namespace
+
+Scenario parse_world(const std::string& xml_text, const std::string& source_name) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml_text.c_str(), xml_text.size()) != tinyxml2::XML_SUCCESS) {
+    std::string what = doc.ErrorStr() ? doc.ErrorStr() : "parse error";
+    throw std::runtime_error(source_name + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML: " + what);
+  }
+  const auto* root = doc.RootElement();
+  if (!root) throw std::runtime_error(source_name + ":1: malformed XML: no root element");
+  if (std::string(root->Name()) != "world")
+    throw std::runtime_error(source_name + ":" + std::to_string(root->GetLineNum()) + ": unknown element <" +
+                             root->Name() + "> (want <world>)");
+  Scenario sc;
+  sc.source = source_name;
+  Elem e(root, source_name);
+  read_world(e, source_name, sc);
+  return sc;
+}
+
+Scenario load_world(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ":0: cannot open world file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_world(ss.str(), path);
+}
+
+}  // namespace efsim::worlds
