@@ -1,8 +1,253 @@
-// efsim subcommands of the "render" group (see commands.h).
+// efsim subcommands of the "render" group (see commands.h): render (episode
+// snapshots), policy-map (paper Fig. 4), plot (paper Fig. 2b-d profiles).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "agents/episode.h"
+#include "planner/model_file.h"
+#include "planner/qmdp.h"
+#include "planner/stop_uncontrolled.h"
+#include "render/episode_plots.h"
+#include "render/image.h"
+#include "render/policy_map.h"
+#include "render/scene_renderer.h"
 #include "tools/efsim/commands.h"
+#include "worlds/world_file.h"
 
 namespace efsim::cli {
+namespace {
 
-void register_render_commands(CLI::App& /*app*/) {}
+planner::Aggressiveness parse_aggr(const std::string& s) {
+  if (s == "cautious") return planner::Aggressiveness::cautious;
+  if (s == "normal") return planner::Aggressiveness::normal;
+  if (s == "aggressive") return planner::Aggressiveness::aggressive;
+  throw std::invalid_argument("--aggr: unknown value '" + s + "'");
+}
+
+std::pair<int, int> parse_size(const std::string& s) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 ||
+      h < 16 || w > 8192 || h > 8192)
+    throw std::invalid_argument("--size: want WIDTHxHEIGHT with 16..8192 each, got '" + s + "'");
+  return {w, h};
+}
+
+std::vector<double> parse_times(const std::string& s) {
+  std::vector<double> t;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size() || !(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("");
+      t.push_back(v);
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--at: not a time in seconds: '" + item + "'");
+    }
+  }
+  if (t.empty()) throw std::invalid_argument("--at: no times given");
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+std::string time_name(double t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "t%06.2f.png", t);
+  return b;
+}
+
+// Captures and renders the steps at the requested times while the episode runs.
+class FrameCapture : public agents::StepObserver {
+ public:
+  FrameCapture(std::vector<double> times, double every, render::FrameOptions options,
+               std::filesystem::path out)
+      : times_(std::move(times)), every_(every), options_(std::move(options)),
+        out_(std::move(out)), renderer_(options_.width, options_.height) {}
+
+  void on_step(const agents::StepView& v) override {
+    if (!want(v.t)) return;
+    render::FrameOptions o = options_;
+    o.ego_action = planner::action_name(v.applied);
+    if (v.decision && v.components) {
+      const auto& space = planner::stop_uncontrolled_space();
+      for (const auto& dc : v.decision->dcs) {
+        render::DcBadge badge{dc.rival_id, planner::action_name(dc.wanted), ""};
+        if (const auto it = v.components->find(dc.rival_id); it != v.components->end()) {
+          const auto& b = it->second.belief;
+          const auto best = std::max_element(b.begin(), b.end()) - b.begin();
+          char p[16];
+          std::snprintf(p, sizeof p, " %.2f", b[best]);
+          badge.text = space.name(static_cast<std::size_t>(best)) + p;
+        }
+        o.badges.push_back(badge);
+      }
+    }
+    const auto img = renderer_.render(*v.scene, *v.snapshot, o);
+    const auto path = out_ / time_name(v.t);
+    render::write_png(path, img);
+    frames_.push_back(img);
+    char cap[48];
+    std::snprintf(cap, sizeof cap, "t = %.2f s  %s", v.t, o.ego_action.c_str());
+    captions_.push_back(cap);
+    written_.push_back(path);
+  }
+
+  const std::vector<render::Image>& frames() const { return frames_; }
+  const std::vector<std::string>& captions() const { return captions_; }
+  const std::vector<std::filesystem::path>& written() const { return written_; }
+  std::vector<double> missed() const {
+    return {times_.begin() + static_cast<std::ptrdiff_t>(next_), times_.end()};
+  }
+
+ private:
+  // The first step at or after each requested time (steps are 0.05 s apart).
+  bool want(double t) {
+    constexpr double eps = 1e-6;
+    if (every_ > 0) {
+      if (t + eps >= next_every_) {
+        while (next_every_ <= t + eps) next_every_ += every_;
+        return true;
+      }
+      return false;
+    }
+    bool hit = false;
+    while (next_ < times_.size() && t + eps >= times_[next_]) ++next_, hit = true;
+    return hit;
+  }
+  std::vector<double> times_;
+  std::size_t next_ = 0;
+  double every_ = 0, next_every_ = 0;
+  render::FrameOptions options_;
+  std::filesystem::path out_;
+  render::SceneRenderer renderer_;
+  std::vector<render::Image> frames_;
+  std::vector<std::string> captions_;
+  std::vector<std::filesystem::path> written_;
+};
+
+void add_render(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "render", "Run one seeded episode and write offscreen snapshots (PNG) at chosen times, "
+                "plus contact_sheet.png.");
+  struct Args {
+    std::string world, env, model, at, view = "topdown", size = "1280x720", overlays, out;
+    std::uint64_t seed = 0;
+    double every = 0;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--world", a->world, "World file (XML), e.g. worlds/t_intersection.xml")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--env", a->env, "Environment VIS-DENSITY-BEHAVIOR, e.g. no-low-normal")->required();
+  cmd->add_option("--seed", a->seed, "Scenario seed")->required();
+  cmd->add_option("--model", a->model, "Model file (JSON) for MODIA; default: the prior model");
+  auto* at = cmd->add_option("--at", a->at, "Comma-separated times in seconds, e.g. 0,6.3,12 (the first step at or after each)");
+  auto* every = cmd->add_option("--every", a->every, "Snapshot every DT seconds from t = 0")->check(CLI::PositiveNumber);
+  at->excludes(every);
+  cmd->add_option("--view", a->view, "Camera: topdown or chase")->check(CLI::IsMember({"topdown", "chase"}))->capture_default_str();
+  cmd->add_option("--size", a->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--overlays", a->overlays, "Comma-separated subset of rays,route,dcs (default none)");
+  cmd->add_option("--out", a->out, "Output folder (created)")->required();
+  cmd->callback([a, at, every] {
+    if (at->count() == 0 && every->count() == 0)
+      throw CLI::RequiredError("--at or --every");
+    render::FrameOptions o;
+    o.view = render::parse_view(a->view);
+    std::tie(o.width, o.height) = parse_size(a->size);
+    o.overlays = render::parse_overlays(a->overlays);
+    const std::vector<double> times = at->count() ? parse_times(a->at) : std::vector<double>{};
+    const auto scenario = worlds::load_world(a->world);
+    const auto env = agents::select_environment(scenario, a->env);
+    const auto pomdp = a->model.empty() ? planner::make_stop_uncontrolled(planner::StopUncontrolledParams{})
+                                        : planner::load_model_pomdp(a->model);
+    const auto policy = planner::solve_qmdp(pomdp);
+    std::filesystem::create_directories(a->out);
+    FrameCapture capture(times, a->every, o, a->out);
+    agents::EpisodeOptions eo;
+    eo.record_rays = o.overlays.rays;
+    const auto result = agents::run_episode(scenario, env, a->seed, pomdp, policy, eo, &capture);
+    for (const auto& p : capture.written()) std::cout << p.string() << "\n";
+    for (double t : capture.missed())
+      std::cerr << "efsim: warning: the episode ended (" << agents::outcome_name(result.outcome)
+                << " at " << result.metrics.total_time << " s) before t = " << t << " s\n";
+    if (capture.frames().empty()) throw std::runtime_error("render: no frame was captured");
+    const auto sheet = render::contact_sheet(capture.frames(), capture.captions());
+    render::write_png(std::filesystem::path(a->out) / "contact_sheet.png", sheet);
+    std::cout << (std::filesystem::path(a->out) / "contact_sheet.png").string() << "\n";
+  });
+}
+
+void add_policy_map(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "policy-map",
+      "Draw the QMDP policy over beliefs with the ego at the stop sign (paper Fig. 4): "
+      "x = rival position 1..4 (before, at, inside, after; mixed between neighbours), "
+      "y = blocking 1..2 (1 = yes at the bottom, 2 = no at the top). Writes "
+      "DIR/policy_map.png and DIR/policy_map.csv.");
+  struct Args {
+    bool prior = false;
+    std::string model, aggr = "normal", los = "no", out;
+    int resolution = 120;
+  };
+  auto a = std::make_shared<Args>();
+  auto* prior = cmd->add_flag("--prior", a->prior, "Use the prior stop-uncontrolled model (SPEC defaults)");
+  auto* model = cmd->add_option("--model", a->model, "Model file (JSON) from efsim learn / filter")->check(CLI::ExistingFile);
+  prior->excludes(model);
+  cmd->add_option("--aggr", a->aggr, "Rival aggressiveness held fixed")
+      ->check(CLI::IsMember({"cautious", "normal", "aggressive"}))->capture_default_str();
+  cmd->add_option("--los", a->los, "Clear line of sight held fixed")->check(CLI::IsMember({"yes", "no"}))->capture_default_str();
+  cmd->add_option("--resolution", a->resolution, "Grid cells per axis")->check(CLI::Range(2, 1000))->capture_default_str();
+  cmd->add_option("--out", a->out, "Output folder (created)")->required();
+  cmd->callback([a, prior, model] {
+    if (prior->count() == 0 && model->count() == 0) throw CLI::RequiredError("--prior or --model");
+    render::PolicyMapOptions o;
+    o.aggressiveness = parse_aggr(a->aggr);
+    o.clear_line_of_sight = a->los == "yes";
+    o.resolution = a->resolution;
+    const auto pomdp = a->prior ? planner::make_stop_uncontrolled(planner::StopUncontrolledParams{})
+                                : planner::load_model_pomdp(a->model);
+    if (!a->prior)
+      o.title = "QMDP policy of " + std::filesystem::path(a->model).filename().string() +
+                ": los " + a->los + ", rival " + a->aggr;
+    const auto map = render::write_policy_map(pomdp, o, a->out);
+    int counts[3] = {0, 0, 0};
+    for (const auto& c : map.cells) ++counts[c.action];
+    const auto n = static_cast<double>(map.cells.size());
+    std::printf("%s\n%s\nstop %.1f%%  edge %.1f%%  go %.1f%%\n",
+                (std::filesystem::path(a->out) / "policy_map.png").c_str(),
+                (std::filesystem::path(a->out) / "policy_map.csv").c_str(), 100 * counts[0] / n,
+                100 * counts[1] / n, 100 * counts[2] / n);
+  });
+}
+
+void add_plot(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "plot", "Plot an episode written by 'efsim run' (paper Fig. 2b-d): speed, time (ego "
+              "position) and visibility profiles and the action timeline, as SVG files.");
+  struct Args {
+    std::string episode, out;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--episode", a->episode, "Episode folder holding trace.csv (and episode.json)")
+      ->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", a->out, "Output folder (created)")->required();
+  cmd->callback([a] {
+    for (const auto& p : render::write_episode_plots(a->episode, a->out)) std::cout << p.string() << "\n";
+  });
+}
+
+}  // namespace
+
+void register_render_commands(CLI::App& app) {
+  add_render(app);
+  add_policy_map(app);
+  add_plot(app);
+}
 
 }  // namespace efsim::cli
