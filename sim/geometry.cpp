@@ -51,15 +51,28 @@ bool overlaps(const OrientedBox& a, const OrientedBox& b) {
   return true;
 }
 
+namespace {
+double point_segment_distance2(Vec2 q, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double len2 = d.dot(d);
+  const double t = len2 > 0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  const Vec2 e = q - (a + d * t);
+  return e.dot(e);
+}
+}  // namespace
+
 double gap(const OrientedBox& a, const OrientedBox& b) {
   if (overlaps(a, b)) return 0.0;
-  // Two disjoint convex polygons: the closest points lie on a pair of edges.
+  // Two disjoint convex polygons: the closest pair is a vertex of one and an
+  // edge of the other (squared distances, one sqrt: this runs per rival per step).
   const auto ca = a.corners(), cb = b.corners();
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      best = std::min(best, segment_distance(ca[i], ca[(i + 1) % 4], cb[j], cb[(j + 1) % 4]));
-  return best;
+    for (int j = 0; j < 4; ++j) {
+      best = std::min(best, point_segment_distance2(ca[i], cb[j], cb[(j + 1) % 4]));
+      best = std::min(best, point_segment_distance2(cb[i], ca[j], ca[(j + 1) % 4]));
+    }
+  return std::sqrt(best);
 }
 
 double point_segment_distance(Vec2 q, Vec2 a, Vec2 b) {
@@ -88,11 +101,16 @@ double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 }
 
 double segment_box_entry(Vec2 from, Vec2 to, const OrientedBox& box) {
-  const Vec2 fw = box.pose.forward(), lf = box.pose.left();
-  const Vec2 rel = from - box.pose.p, dir = to - from;
-  const double o[2] = {rel.dot(fw), rel.dot(lf)};
-  const double v[2] = {dir.dot(fw), dir.dot(lf)};
-  const double h[2] = {box.length / 2, box.width / 2};
+  return segment_box_entry(from, to, box.pose.p, box.pose.forward(), box.pose.left(), box.length / 2,
+                           box.width / 2);
+}
+
+double segment_box_entry(Vec2 from, Vec2 to, Vec2 center, Vec2 forward, Vec2 left, double half_length,
+                         double half_width) {
+  const Vec2 rel = from - center, dir = to - from;
+  const double o[2] = {rel.dot(forward), rel.dot(left)};
+  const double v[2] = {dir.dot(forward), dir.dot(left)};
+  const double h[2] = {half_length, half_width};
   double t0 = 0.0, t1 = 1.0;
   for (int i = 0; i < 2; ++i) {
     if (std::abs(v[i]) < 1e-12) {

@@ -49,6 +49,10 @@ double segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
 // the box footprint (0 if `from` is inside), or a negative value if it misses.
 // Slab test in the box frame: the cheap exact ray-box query the raycaster uses.
 double segment_box_entry(Vec2 from, Vec2 to, const OrientedBox& box);
+// Same, with the box's unit axes and half sizes precomputed (no trig: the
+// collision world caches them per body for the ray hot path).
+double segment_box_entry(Vec2 from, Vec2 to, Vec2 center, Vec2 forward, Vec2 left, double half_length,
+                         double half_width);
 
 // A path through the plane parametrised by arc length s (metres from the first
 // point). Queries clamp s to [0, length()]. Built from >= 2 points; repeated

@@ -26,14 +26,17 @@ Visibility Raycaster::visibility(const Eye& eye, std::span<const Vec2> samples, 
     rays->clear();
     rays->reserve(samples.size());
   }
-  for (const Vec2& q : samples) {
+  if (sample_hint_.size() != samples.size()) sample_hint_.assign(samples.size(), -1);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Vec2 q = samples[i];
     bool blocked;
-    if (rays) {
+    if (rays) {  // drawing needs the first hit, not just any
       const RayHit h = world_->ray_test(eye.p, q, eye.z, mask, eye.self);
       blocked = h.hit;
+      sample_hint_[i] = h.id;
       rays->push_back({eye.p, q, blocked, h.point});
     } else {
-      blocked = world_->ray_blocked(eye.p, q, eye.z, mask, eye.self);
+      blocked = world_->ray_blocked(eye.p, q, eye.z, mask, eye.self, -1, &sample_hint_[i]);
     }
     v.visible += blocked ? 0 : 1;
   }
@@ -44,20 +47,25 @@ Visibility Raycaster::visibility(const Eye& eye, std::span<const Vec2> samples, 
 
 bool Raycaster::perceives(const Eye& eye, int target, SightRay* ray) const {
   const OrientedBox& b = world_->box(target);
-  if ((b.pose.p - eye.p).norm() > params_.detection_range) return false;
+  const Vec2 d = b.pose.p - eye.p;
+  if (d.dot(d) > params_.detection_range * params_.detection_range) return false;
+  if (aim_hint_.size() < 5 * static_cast<std::size_t>(target) + 5) aim_hint_.resize(5 * static_cast<std::size_t>(target) + 5, -1);
   // Aim at the centre first (the usual clear case), then the corners pulled
   // inside the box so a ray does not graze a neighbour sharing the edge.
   const double hx = std::max(0.0, b.length / 2 - params_.corner_inset);
   const double hy = std::max(0.0, b.width / 2 - params_.corner_inset);
   const Vec2 f = b.pose.forward(), l = b.pose.left(), c = b.pose.p;
   const Vec2 aims[5] = {c, c + f * hx + l * hy, c - f * hx + l * hy, c - f * hx - l * hy, c + f * hx - l * hy};
-  for (const Vec2& q : aims) {
+  for (int k = 0; k < 5; ++k) {
+    const Vec2 q = aims[k];
+    int& hint = aim_hint_[5 * static_cast<std::size_t>(target) + k];
     ++rays_cast_;
     if (ray) {
       const RayHit h = world_->ray_test(eye.p, q, eye.z, RayMask::all, eye.self, target);
+      hint = h.id;
       *ray = {eye.p, q, h.hit, h.point};
       if (!h.hit) return true;
-    } else if (!world_->ray_blocked(eye.p, q, eye.z, RayMask::all, eye.self, target)) {
+    } else if (!world_->ray_blocked(eye.p, q, eye.z, RayMask::all, eye.self, target, &hint)) {
       return true;
     }
   }

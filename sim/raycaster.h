@@ -31,6 +31,10 @@ struct Visibility {
   int visible = 0, total = 0;
 };
 
+// Keeps, per sight sample and per detection aim, the body that blocked the
+// ray last time and tests it first (exact: any blocker proves a ray
+// blocked). That cache makes a Raycaster single-threaded: use one per
+// episode / thread, like the World it reads.
 class Raycaster {
  public:
   explicit Raycaster(const World& world, RaycasterParams params = {});
@@ -56,6 +60,8 @@ class Raycaster {
   const World* world_;
   RaycasterParams params_;
   mutable long long rays_cast_ = 0;
+  mutable std::vector<int> sample_hint_;  // per sample index
+  mutable std::vector<int> aim_hint_;     // per (target id, aim) = 5 * id + aim
 };
 
 }  // namespace efsim::sim

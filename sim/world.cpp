@@ -18,6 +18,16 @@ struct Body {
   double height = 0;
   BodyRole role = BodyRole::rival;
   int group = 0;  // RayMask bit of this body
+  Vec2 fwd, left;  // unit axes of box.pose, cached for the ray hot path
+  double radius = 0;  // half diagonal: bounding circle for distance culling
+  void set_box_pose(const Pose2& p) {
+    box.pose = p;
+    fwd = p.forward();
+    left = p.left();
+  }
+  double entry(Vec2 from, Vec2 to) const {
+    return segment_box_entry(from, to, box.pose.p, fwd, left, box.length / 2, box.width / 2);
+  }
   std::unique_ptr<btBoxShape> shape;
   std::unique_ptr<btCollisionObject> object;
 };
@@ -102,6 +112,8 @@ int World::add_body(const OrientedBox& box, double height, BodyRole role, bool i
   check_size(box, height);
   auto b = std::make_unique<Body>();
   b->box = box;
+  b->set_box_pose(box.pose);
+  b->radius = std::sqrt(box.length * box.length + box.width * box.width) / 2;
   b->height = height;
   b->role = role;
   b->group = is_static ? RayMask::occluders : RayMask::vehicles;
@@ -142,7 +154,7 @@ void World::set_pose(int id, const Pose2& pose) {
   Body& b = impl_->get(id);
   if (!std::isfinite(pose.p.x) || !std::isfinite(pose.p.y) || !std::isfinite(pose.yaw))
     throw std::invalid_argument("set_pose: pose of body " + std::to_string(id) + " is not finite");
-  b.box.pose = pose;
+  b.set_box_pose(pose);
   b.object->setWorldTransform(to_transform(pose, b.height));
   // Bullet keeps the broadphase AABB until told: without this, rays and
   // pairs would still see the body at its old place.
@@ -213,7 +225,7 @@ struct BroadphaseRay : btBroadphaseRayCallback {
     const int id = obj->getUserIndex();
     const Body& b = *(*bodies)[id];
     if ((b.group & mask) == 0 || id == ignore_a || id == ignore_b || !(b.height > z)) return true;
-    const double t = segment_box_entry(from, to, b.box);
+    const double t = b.entry(from, to);
     if (t >= 0 && (t < best || (t == best && id < best_id))) {
       best = t;
       best_id = id;
@@ -272,7 +284,7 @@ RayHit World::ray_test(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int
       for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
         const auto& b = impl_->bodies[i];
         if (!b || !impl_->candidate(*b, i, z, mask, ignore_a, ignore_b)) continue;
-        const double e = segment_box_entry(from, to, b->box);
+        const double e = b->entry(from, to);
         if (e >= 0 && e < frac) frac = e, id = i;
       }
       break;
@@ -289,7 +301,20 @@ RayHit World::ray_test(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int
   return hit;
 }
 
-bool World::ray_blocked(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int ignore_b) const {
+bool World::ray_blocked(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int ignore_b, int* hint) const {
+  // The blocker of this ray last time usually still blocks it (a car stays
+  // behind the same building): one exact test instead of a tree walk. Any
+  // blocker proves "blocked", so the answer does not depend on the hint.
+  if (hint && *hint >= 0 && alive(*hint)) {
+    const Body& b = *impl_->bodies[*hint];
+    if (impl_->candidate(b, *hint, z, mask, ignore_a, ignore_b) && b.entry(from, to) >= 0) return true;
+  }
+  const int found = first_blocker(from, to, z, mask, ignore_a, ignore_b);
+  if (hint) *hint = found;
+  return found >= 0;
+}
+
+int World::first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int ignore_b) const {
   switch (ray_method_) {
     case RayMethod::broadphase_analytic: {
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
@@ -298,7 +323,7 @@ bool World::ray_blocked(Vec2 from, Vec2 to, double z, int mask, int ignore_a, in
       cb.from = from, cb.to = to, cb.z = z, cb.mask = mask, cb.ignore_a = ignore_a, cb.ignore_b = ignore_b;
       cb.any = true;
       impl_->broadphase->rayTest(f, t, cb);
-      return cb.best_id >= 0;
+      return cb.best_id;
     }
     case RayMethod::bullet: {
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
@@ -307,17 +332,16 @@ bool World::ray_blocked(Vec2 from, Vec2 to, double z, int mask, int ignore_a, in
       cb.z = z, cb.mask = mask, cb.ignore_a = ignore_a, cb.ignore_b = ignore_b;
       cb.any = true;
       impl_->world->rayTest(f, t, cb);
-      return cb.hasHit();
+      return cb.hasHit() ? cb.m_collisionObject->getUserIndex() : -1;
     }
     case RayMethod::brute_force:
       for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
         const auto& b = impl_->bodies[i];
-        if (b && impl_->candidate(*b, i, z, mask, ignore_a, ignore_b) && segment_box_entry(from, to, b->box) >= 0)
-          return true;
+        if (b && impl_->candidate(*b, i, z, mask, ignore_a, ignore_b) && b->entry(from, to) >= 0) return i;
       }
-      return false;
+      return -1;
   }
-  return false;
+  return -1;
 }
 
 // --- contacts and distances -------------------------------------------------
@@ -354,19 +378,25 @@ Nearest World::nearest_center(int from, BodyRole role) const {
   for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
     const auto& b = impl_->bodies[i];
     if (!b || i == from || b->role != role) continue;
-    const double d = (b->box.pose.p - c).norm();
+    const Vec2 dc = b->box.pose.p - c;
+    const double d = std::sqrt(dc.dot(dc));
     if (d < n.distance) n = {i, d};
   }
   return n;
 }
 
 Nearest World::nearest_gap(int from, BodyRole role) const {
-  const OrientedBox& me = impl_->get(from).box;
+  const Body& me = impl_->get(from);
   Nearest n;
   for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
     const auto& b = impl_->bodies[i];
     if (!b || i == from || b->role != role) continue;
-    const double d = gap(me, b->box);
+    // Bounding circles give a lower bound on the gap: skip the exact test
+    // for bodies that cannot beat the best so far.
+    const Vec2 dc = b->box.pose.p - me.box.pose.p;
+    const double lower = std::sqrt(dc.dot(dc)) - me.radius - b->radius;
+    if (lower >= n.distance) continue;
+    const double d = gap(me.box, b->box);
     if (d < n.distance) n = {i, d};
   }
   return n;

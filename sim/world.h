@@ -79,7 +79,10 @@ class World {
   // only if its height exceeds z.
   RayHit ray_test(Vec2 from, Vec2 to, double z, int mask, int ignore_a = -1, int ignore_b = -1) const;
   // True if anything (as above) lies between from and to (early exit).
-  bool ray_blocked(Vec2 from, Vec2 to, double z, int mask, int ignore_a = -1, int ignore_b = -1) const;
+  // `hint` (optional, in/out): a body id to test first, set to the blocker
+  // found (or -1); the answer is the same with or without it.
+  bool ray_blocked(Vec2 from, Vec2 to, double z, int mask, int ignore_a = -1, int ignore_b = -1,
+                   int* hint = nullptr) const;
   void set_ray_method(RayMethod m) { ray_method_ = m; }
   RayMethod ray_method() const { return ray_method_; }
 
@@ -100,6 +103,7 @@ class World {
  private:
   struct Impl;
   int add_body(const OrientedBox& box, double height, BodyRole role, bool is_static);
+  int first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int ignore_b) const;
   std::unique_ptr<Impl> impl_;
   RayMethod ray_method_ = RayMethod::broadphase_analytic;
 };

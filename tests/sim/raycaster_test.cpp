@@ -138,3 +138,28 @@ TEST_CASE("raycaster bad parameters name the field") {
   p.corner_inset = -1;
   CHECK_THROWS_WITH_AS(Raycaster(w, p), doctest::Contains("RaycasterParams.corner_inset"), std::invalid_argument);
 }
+
+TEST_CASE("the raycaster's blocker cache follows moving vehicles") {
+  World w;
+  const int rival = w.add_vehicle(box(20, 0), 1.5, BodyRole::rival);
+  const int other = w.add_vehicle(box(10, 0, 0, 4, 4), 1.5, BodyRole::rival);
+  const Raycaster rc(w);
+  const Eye eye{{0, 0}, 1.2, -1};
+  CHECK_FALSE(rc.perceives(eye, rival));  // caches `other` as the blocker
+  w.set_pose(other, {{10, 20}, 0});
+  CHECK(rc.perceives(eye, rival));
+  w.set_pose(other, {{10, 0}, 0});
+  CHECK_FALSE(rc.perceives(eye, rival));
+  // Per-sample cache: blockers removed or added between queries.
+  const std::vector<Vec2> samples = {{30, 0}};
+  RaycasterParams p;
+  p.vehicles_block_visibility = true;
+  const Raycaster vis(w, p);
+  CHECK(vis.visibility(eye, samples).visible == 0);  // `other` blocks
+  w.remove(other);
+  CHECK(vis.visibility(eye, samples).visible == 0);  // now `rival` does
+  w.remove(rival);
+  CHECK(vis.visibility(eye, samples).visible == 1);
+  w.add_occluder(box(5, 0), 2.0, BodyRole::building);
+  CHECK(vis.visibility(eye, samples).visible == 0);
+}

@@ -162,3 +162,25 @@ TEST_CASE("world bad input") {
   CHECK_THROWS_AS(w.remove(v), std::out_of_range);
   CHECK_THROWS_AS(w.set_pose(v, {}), std::out_of_range);
 }
+
+TEST_CASE("ray_blocked hint: tested first, updated, never changes the answer") {
+  for (RayMethod m : kMethods) {
+    CAPTURE(static_cast<int>(m));
+    World w;
+    w.set_ray_method(m);
+    const int a = w.add_occluder(box(10, 0), 1.5, BodyRole::parked_car);
+    const int off = w.add_occluder(box(10, 30), 1.5, BodyRole::parked_car);  // not on the ray
+    int hint = off;
+    CHECK(w.ray_blocked({0, 0}, {20, 0}, 1.0, RayMask::all, -1, -1, &hint));
+    CHECK(hint == a);
+    CHECK(w.ray_blocked({0, 0}, {20, 0}, 1.0, RayMask::all, -1, -1, &hint));  // via the hint
+    // The hint is ignored when it is filtered out (ignored id, masked group, dead).
+    CHECK_FALSE(w.ray_blocked({0, 0}, {20, 0}, 1.0, RayMask::all, a, -1, &hint));
+    CHECK(hint == -1);
+    hint = a;
+    CHECK_FALSE(w.ray_blocked({0, 0}, {20, 0}, 1.0, RayMask::vehicles, -1, -1, &hint));
+    hint = a;
+    w.remove(a);
+    CHECK_FALSE(w.ray_blocked({0, 0}, {20, 0}, 1.0, RayMask::all, -1, -1, &hint));
+  }
+}
