@@ -1,0 +1,40 @@
+// .alpha writer (pomdp-solve's policy format), one vector per action.
+#include "planner/alpha_file.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace efsim::planner {
+
+std::string alpha_to_text(const QmdpPolicy& policy) {
+  std::string out;
+  char buf[40];
+  for (std::size_t a = 0; a < policy.alpha.size(); ++a) {
+    out += std::to_string(a) + "\n";
+    for (std::size_t s = 0; s < policy.alpha[a].size(); ++s) {
+      std::snprintf(buf, sizeof buf, "%.17g", policy.alpha[a][s]);
+      if (s) out += ' ';
+      out += buf;
+    }
+    out += "\n\n";
+  }
+  return out;
+}
+
+void write_alpha_file(const std::string& path, const QmdpPolicy& policy) {
+  const std::string text = alpha_to_text(policy);
+  std::filesystem::path tmp(path);
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path + ": cannot open for writing");
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(path + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace efsim::planner
