@@ -16,6 +16,11 @@ option(EFSIM_BUILD_TESTS "Build the doctest suites" ON)
 option(EFSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12's -Wrestrict misfires inside libstdc++ on std::string concatenation
+# (GCC bug 105329); it reports no real defect in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(EFSIM_WERROR)
   add_compile_options(-Werror)
 endif()
