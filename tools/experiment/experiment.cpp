@@ -1,0 +1,306 @@
+#include "tools/experiment/experiment.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "planner/environment.h"
+#include "planner/experience_filter.h"
+#include "planner/history_io.h"
+#include "planner/kernel_fit.h"
+#include "planner/model_file.h"
+#include "planner/qmdp.h"
+#include "planner/stop_uncontrolled.h"
+#include "planner/transition_counts.h"
+#include "tools/experiment/files.h"
+#include "tools/experiment/interrupt.h"
+#include "tools/experiment/progress.h"
+#include "tools/experiment/results.h"
+#include "tools/experiment/trial_csv.h"
+
+namespace efsim::experiment {
+namespace fs = std::filesystem;
+using planner::Environment;
+using planner::ModelFile;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
+  std::string s;
+  for (auto x : seeds) s += std::to_string(x) + ",";
+  return s;
+}
+
+void log_line(const RunOptions& o, const std::string& line) {
+  if (o.log) *o.log << line << "\n" << std::flush;
+}
+
+int thread_count(const RunOptions& o) { return o.jobs > 0 ? o.jobs : omp_get_num_procs(); }
+
+// Runs fn(i) for i in [0, n) on `jobs` threads; stops early (and rethrows)
+// on an exception or an interrupt. Results are written by index, so the
+// order of outputs never depends on the thread count.
+template <class Fn>
+void parallel_for(std::size_t n, int jobs, Progress& progress, Fn&& fn) {
+  std::exception_ptr error;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(jobs)
+  for (std::size_t i = 0; i < n; ++i) {
+    bool skip = false;
+#pragma omp critical(efsim_experiment_error)
+    skip = error != nullptr || interrupt_requested();
+    if (skip) continue;
+    try {
+      fn(i);
+      progress.add();
+    } catch (...) {
+#pragma omp critical(efsim_experiment_error)
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  throw_if_interrupted();
+}
+
+struct Solved {
+  planner::Pomdp pomdp;
+  planner::QmdpPolicy policy;
+};
+
+Solved solve(planner::Pomdp pomdp) {
+  Solved s{std::move(pomdp), {}};
+  s.policy = planner::solve_qmdp(s.pomdp);
+  return s;
+}
+
+std::string metrics_file_text(const std::vector<std::uint64_t>& seeds, const std::vector<TrialMetrics>& m) {
+  std::string text = "seed," + metrics_csv_columns() + "\n";
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    text += std::to_string(seeds[i]) + "," + metrics_csv_fields(m[i]) + "\n";
+  return text;
+}
+
+std::vector<TrialMetrics> read_metrics_file(const fs::path& path, const std::vector<std::uint64_t>& seeds) {
+  std::istringstream in(read_file(path));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<TrialMetrics> out;
+  std::size_t n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    const auto f = split_csv_line(line);
+    if (f.empty() || out.size() >= seeds.size() || f[0] != std::to_string(seeds[out.size()]))
+      throw std::runtime_error(path.string() + ":" + std::to_string(n) + ": cached trial does not match its seed list");
+    out.push_back(parse_metrics_fields(f, 1, path.string(), n));
+  }
+  if (out.size() != seeds.size()) throw std::runtime_error(path.string() + ": cached stage is incomplete");
+  return out;
+}
+
+struct Cell {
+  std::string method;
+  int effort = 0;
+  ModelFile model;
+};
+
+}  // namespace
+
+ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn& episode,
+                                const std::string& world_text, const RunOptions& options) {
+  ExperimentResult result;
+  const int jobs = thread_count(options);
+  const std::string version = EFSIM_VERSION;
+  const std::string world_key = content_hash(world_text);
+  const fs::path cache = options.out / "cache";
+  for (const char* sub : {"training", "evaluation"}) {
+    fs::create_directories(cache / sub);
+    remove_stale_temporaries(cache / sub);
+  }
+  fs::create_directories(options.out / "models" / "learned");
+  remove_stale_temporaries(options.out);
+  remove_stale_temporaries(options.out / "models" / "learned");
+
+  for (const auto& h : config.holdouts)
+    for (int e : config.efforts) {
+      const auto others = std::count_if(config.training_envs.begin(), config.training_envs.end(),
+                                        [&](const Environment& x) { return !(x == h); });
+      if (e > others)
+        throw std::invalid_argument("training effort " + std::to_string(e) + " needs " + std::to_string(e) +
+                                    " training environments besides the holdout " +
+                                    planner::environment_name(h) + ", have " + std::to_string(others));
+    }
+
+  // --- Stage 1: training episodes on the prior model ------------------------
+  const planner::StopUncontrolledParams prior_params;
+  const Solved prior = solve(planner::make_stop_uncontrolled(prior_params));
+  std::map<std::string, ModelFile> learned;
+  {
+    const auto t0 = Clock::now();
+    StageTiming timing{"training", 0, 0, 0};
+    std::vector<std::pair<Environment, std::string>> todo;  // (env, key)
+    for (const auto& env : config.training_envs) {
+      const std::string name = planner::environment_name(env);
+      const std::string key = content_hash(version + "\ntraining\n" + world_key + "\n" + name + "\n" +
+                                           seeds_text(config.training_seeds));
+      todo.emplace_back(env, key);
+    }
+    std::size_t to_run = 0;
+    for (const auto& [env, key] : todo)
+      if (!fs::exists(cache / "training" / (planner::environment_name(env) + "-" + key + ".hist")))
+        to_run += config.training_seeds.size();
+    Progress progress(options.log, options.terminal, "training", to_run, "episodes");
+    for (const auto& [env, key] : todo) {
+      const std::string name = planner::environment_name(env);
+      const fs::path hist = cache / "training" / (name + "-" + key + ".hist");
+      const fs::path metrics = cache / "training" / (name + "-" + key + ".csv");
+      std::vector<planner::EpisodeHistory> histories;
+      if (fs::exists(hist) && fs::exists(metrics)) {
+        histories = planner::read_histories(hist);
+        timing.episodes_cached += histories.size();
+      } else {
+        const auto& seeds = config.training_seeds;
+        std::vector<EpisodeRun> runs(seeds.size());
+        parallel_for(seeds.size(), jobs, progress,
+                     [&](std::size_t i) { runs[i] = episode(name, seeds[i], prior.pomdp, prior.policy); });
+        std::vector<TrialMetrics> m;
+        for (auto& r : runs) {
+          m.push_back(r.metrics);
+          histories.push_back(std::move(r.history));
+        }
+        // Metrics first, histories last: the .hist file marks the stage done.
+        write_file_atomic(metrics, metrics_file_text(seeds, m));
+        planner::write_histories(hist, histories);
+        timing.episodes_run += seeds.size();
+      }
+      planner::TransitionCounts counts;
+      planner::count_histories(counts, histories);
+      learned.emplace(name, ModelFile::learned(name, counts, config.prior_count, prior_params));
+    }
+    progress.finish();
+    timing.seconds = seconds_since(t0);
+    result.timings.push_back(timing);
+  }
+
+  // --- Stage 2: one learned model per environment ---------------------------
+  {
+    const auto t0 = Clock::now();
+    for (const auto& [name, model] : learned) {
+      const fs::path p = options.out / "models" / "learned" / (name + ".json");
+      planner::save_model(p.string(), model);
+      result.files.push_back(p);
+    }
+    result.timings.push_back({"learning", seconds_since(t0), 0, 0});
+    log_line(options, "[learning] " + std::to_string(learned.size()) + " models in models/learned/");
+  }
+
+  // --- Stage 3: evaluation at each held-out environment ---------------------
+  {
+    const auto t0 = Clock::now();
+    StageTiming timing{"evaluation", 0, 0, 0};
+    std::vector<std::uint64_t> trial_seeds;
+    for (int i = 0; i < config.trials; ++i) trial_seeds.push_back(config.first_trial_seed + static_cast<std::uint64_t>(i));
+
+    struct Job {
+      std::string holdout;
+      Cell cell;
+      std::string key;
+    };
+    std::vector<Job> jobs_list;
+    for (const auto& h : config.holdouts) {
+      const std::string hname = planner::environment_name(h);
+      std::vector<Environment> candidates;
+      for (const auto& e : config.training_envs)
+        if (!(e == h)) candidates.push_back(e);
+      std::vector<Cell> cells;
+      for (int e : config.efforts) {
+        const auto chosen = planner::farthest_environments(h, candidates, e);
+        std::vector<ModelFile> sources;
+        for (const auto& c : chosen) sources.push_back(learned.at(planner::environment_name(c)));
+        planner::FilterOptions ef;
+        ef.sigma = config.sigma;
+        ef.lengthscales = {config.lengthscale};
+        cells.push_back({kExperienceFilter, e, planner::experience_filter(sources, hname, ef).model});
+        if (config.kernel == KernelChoice::fitted) {
+          planner::KernelFitOptions fo;
+          fo.per_axis = config.per_axis_fit;
+          const auto fit = planner::fit_lengthscale(sources, fo);
+          planner::FilterOptions fitted = ef;
+          fitted.lengthscales = fit.lengthscales;
+          cells.push_back({kExperienceFilterFitted, e, planner::experience_filter(sources, hname, fitted).model});
+        }
+        planner::FilterOptions entire;
+        entire.method = config.entire == EntireVariant::pooled ? planner::FilterMethod::entire_pooled
+                                                               : planner::FilterMethod::entire_mean;
+        cells.push_back({kEntireDataset, e, planner::experience_filter(sources, hname, entire).model});
+        planner::FilterOptions nn;
+        nn.method = planner::FilterMethod::nearest;
+        cells.push_back({kNearestNeighbour, e, planner::experience_filter(sources, hname, nn).model});
+      }
+      const auto own = learned.find(hname);
+      if (own == learned.end())
+        throw std::invalid_argument("explicit training at " + hname +
+                                    " needs it among the training environments");
+      cells.push_back({kExplicitTraining, 0, own->second});
+      fs::create_directories(options.out / "models" / hname);
+      fs::create_directories(cache / "evaluation" / hname);
+      remove_stale_temporaries(options.out / "models" / hname);
+      remove_stale_temporaries(cache / "evaluation" / hname);
+      for (auto& cell : cells) {
+        const std::string text = planner::model_to_json_text(cell.model);
+        const std::string cell_name = cell.method + (cell.effort ? "-E" + std::to_string(cell.effort) : "");
+        const fs::path mp = options.out / "models" / hname / (cell_name + ".json");
+        write_file_atomic(mp, text);
+        result.files.push_back(mp);
+        const std::string key = content_hash(version + "\nevaluation\n" + world_key + "\n" + hname + "\n" +
+                                             seeds_text(trial_seeds) + "\n" + text);
+        jobs_list.push_back({hname, std::move(cell), cell_name + "-" + key});
+      }
+    }
+    std::size_t to_run = 0;
+    for (const auto& j : jobs_list)
+      if (!fs::exists(cache / "evaluation" / j.holdout / (j.key + ".csv"))) to_run += trial_seeds.size();
+    Progress progress(options.log, options.terminal, "evaluation", to_run, "episodes");
+    for (const auto& j : jobs_list) {
+      const fs::path p = cache / "evaluation" / j.holdout / (j.key + ".csv");
+      std::vector<TrialMetrics> metrics;
+      if (fs::exists(p)) {
+        metrics = read_metrics_file(p, trial_seeds);
+        timing.episodes_cached += metrics.size();
+      } else {
+        const Solved model = solve(planner::to_pomdp(j.cell.model));
+        metrics.resize(trial_seeds.size());
+        parallel_for(trial_seeds.size(), jobs, progress, [&](std::size_t i) {
+          metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy).metrics;
+        });
+        write_file_atomic(p, metrics_file_text(trial_seeds, metrics));
+        timing.episodes_run += metrics.size();
+      }
+      for (std::size_t i = 0; i < metrics.size(); ++i)
+        result.trials.push_back({j.holdout, j.cell.method, j.cell.effort, trial_seeds[i], metrics[i], 0, 0, 0});
+    }
+    progress.finish();
+    timing.seconds = seconds_since(t0);
+    result.timings.push_back(timing);
+  }
+
+  // --- Stage 4: normalization, tables, verdicts -----------------------------
+  {
+    const auto t0 = Clock::now();
+    normalize_trials(result.trials);
+    const auto written = write_results(config, result.trials, options.out);
+    result.files.insert(result.files.end(), written.begin(), written.end());
+    result.timings.push_back({"results", seconds_since(t0), 0, 0});
+  }
+  return result;
+}
+
+}  // namespace efsim::experiment

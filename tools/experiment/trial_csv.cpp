@@ -1,0 +1,60 @@
+#include "tools/experiment/trial_csv.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace efsim::experiment {
+
+std::string metrics_csv_columns() {
+  return "outcome,collisions,min_distance,collision_risk,discomfort,time_taken,total_time";
+}
+
+std::string format_double(double x) {
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::string metrics_csv_fields(const TrialMetrics& m) {
+  return m.outcome + "," + std::to_string(m.collisions) + "," + format_double(m.min_distance) + "," +
+         format_double(m.collision_risk) + "," + format_double(m.discomfort) + "," +
+         format_double(m.time_taken) + "," + format_double(m.total_time);
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string f;
+  while (std::getline(ss, f, ',')) out.push_back(f);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+TrialMetrics parse_metrics_fields(const std::vector<std::string>& f, std::size_t first,
+                                  const std::string& source, std::size_t line) {
+  const auto fail = [&](const std::string& msg) {
+    return std::runtime_error(source + ":" + std::to_string(line) + ": " + msg);
+  };
+  if (f.size() < first + 7) throw fail("expected " + std::to_string(first + 7) + " fields");
+  const auto num = [&](std::size_t i) {
+    char* end = nullptr;
+    const double x = std::strtod(f[first + i].c_str(), &end);
+    if (f[first + i].empty() || *end != '\0' || std::isnan(x)) throw fail("bad number '" + f[first + i] + "'");
+    return x;
+  };
+  TrialMetrics m;
+  m.outcome = f[first];
+  m.collisions = static_cast<int>(num(1));
+  m.min_distance = num(2);
+  m.collision_risk = num(3);
+  m.discomfort = num(4);
+  m.time_taken = num(5);
+  m.total_time = num(6);
+  return m;
+}
+
+}  // namespace efsim::experiment
