@@ -3,7 +3,7 @@
 # files) live in tests/shared/ and exit 77 (reported as skipped) when it is absent.
 include(doctest)
 set(EFSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The spec's shared folder (optional)")
-foreach(dir planner sim agents worlds render experiment cli shared)
+foreach(dir planner sim agents worlds render experiment debug cli shared)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT srcs)
     continue()
@@ -17,7 +17,7 @@ foreach(dir planner sim agents worlds render experiment cli shared)
   # Each suite links only its own library (and what that pulls in), so a
   # half-edited folder elsewhere does not stop it building.
   if(dir STREQUAL "cli")
-    set(libs efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment)
+    set(libs efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment efsim_debug)
   elseif(dir STREQUAL "shared")
     set(libs efsim_planner)
   else()

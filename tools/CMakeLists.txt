@@ -1,4 +1,7 @@
 add_subdirectory(experiment)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/debug/CMakeLists.txt)
+  add_subdirectory(debug)  # efsim_debug: per-step planner traces and explanations
+endif()
 
 # The efsim command line: main.cpp builds the CLI11 app, each cmd_*.cpp
 # registers one group of subcommands (kept thin: parse, call libraries, print).
@@ -6,7 +9,7 @@ file(GLOB EFSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/efsim/
 add_executable(efsim ${EFSIM_CLI_SOURCES})
 target_link_libraries(efsim PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(efsim PRIVATE EFSIM_VERSION="${PROJECT_VERSION}")
-foreach(lib efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment)
+foreach(lib efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment efsim_debug)
   if(TARGET ${lib})
     target_link_libraries(efsim PRIVATE ${lib})
   endif()
@@ -21,7 +24,7 @@ if(EFSIM_BUILD_BENCH)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE benchmark::benchmark)
-    foreach(lib efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment)
+    foreach(lib efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment efsim_debug)
       if(TARGET ${lib})
         target_link_libraries(${name} PRIVATE ${lib})
       endif()
