@@ -1,8 +1,138 @@
-// efsim subcommands of the "experiment" group (see commands.h).
+// efsim experiment: the paper's Table I end to end (training, learning,
+// Experience Filter and baselines, evaluation, statistics), resumable.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "planner/environment.h"
 #include "tools/efsim/commands.h"
+#include "tools/experiment/config.h"
+#include "tools/experiment/episode_source.h"
+#include "tools/experiment/experiment.h"
+#include "tools/experiment/files.h"
+#include "tools/experiment/interrupt.h"
+#include "worlds/world_file.h"
 
 namespace efsim::cli {
+namespace fs = std::filesystem;
 
-void register_experiment_commands(CLI::App& /*app*/) {}
+namespace {
+
+// The shipped protocol: ./worlds/table1.xml when run from a checkout, else
+// the copy in the source tree this binary was built from.
+std::string default_config() {
+  if (fs::exists("worlds/table1.xml")) return "worlds/table1.xml";
+  return std::string(EFSIM_SOURCE_DIR) + "/worlds/table1.xml";
+}
+
+struct Opts {
+  std::string config, out = "results", holdout, kernel;
+  int jobs = 0, trials = 0;
+  bool per_axis = false, quiet = false;
+};
+
+void run(const Opts& o) {
+  using namespace experiment;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::string config_path = o.config.empty() ? default_config() : o.config;
+  ExperimentConfig config = load_experiment_config(config_path);
+  if (!o.holdout.empty()) {
+    if (o.holdout == "all") config.holdouts = planner::all_environments();
+    else config.holdouts = {planner::parse_environment(o.holdout)};
+  }
+  if (o.trials > 0) config.trials = o.trials;
+  if (o.kernel == "fitted") config.kernel = KernelChoice::fitted;
+  if (o.kernel == "fixed") config.kernel = KernelChoice::fixed;
+  if (o.per_axis) config.per_axis_fit = true;
+
+  const std::string world_text = read_file(config.world_file);
+  auto scenario = std::make_shared<const agents::Scenario>(
+      worlds::parse_world(world_text, config.world_file.string()));
+
+  RunOptions ro;
+  ro.out = o.out;
+  ro.jobs = o.jobs;
+  ro.log = o.quiet ? nullptr : &std::cerr;
+  ro.terminal = !o.quiet && ::isatty(STDERR_FILENO);
+  if (ro.log)
+    std::cerr << "efsim experiment: " << config_path << " -> " << o.out << " ("
+              << config.training_envs.size() << " training environments x " << config.training_seeds.size()
+              << " seeds, " << config.holdouts.size() << " holdout(s), " << config.trials
+              << " trials per cell)\n";
+  ExperimentResult result;
+  {
+    InterruptGuard guard;
+    try {
+      result = run_experiment(config, simulator_episodes(scenario), world_text, ro);
+    } catch (const Interrupted& e) {
+      throw ExitError(130, e.what());
+    }
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  // run.json: what ran and how long each stage took (not part of the
+  // deterministic results, so it lives beside them).
+  nlohmann::ordered_json run;
+  run["efsim_version"] = EFSIM_VERSION;
+  run["config"] = config_path;
+  run["config_hash"] = content_hash(config.text);
+  run["world"] = config.world_file.string();
+  run["world_hash"] = content_hash(world_text);
+  run["holdout_override"] = o.holdout;
+  run["trials"] = config.trials;
+  run["kernel"] = config.kernel == KernelChoice::fitted ? "fitted" : "fixed";
+  run["jobs"] = o.jobs;
+  run["wall_seconds"] = wall;
+  for (const auto& t : result.timings)
+    run["stages"].push_back({{"stage", t.stage},
+                             {"seconds", t.seconds},
+                             {"episodes_run", t.episodes_run},
+                             {"episodes_cached", t.episodes_cached}});
+  write_file_atomic(fs::path(o.out) / "run.json", run.dump(2) + "\n");
+
+  std::cout << "efsim experiment: done in " << std::fixed;
+  std::cout.precision(1);
+  std::cout << wall << " s";
+  for (const auto& t : result.timings) std::cout << "; " << t.stage << " " << t.seconds << " s";
+  std::cout << "\n  table:   " << (fs::path(o.out) / "table1.md").string() << "\n"
+            << "  trials:  " << (fs::path(o.out) / "trials.csv").string() << "\n"
+            << "  claims:  " << (fs::path(o.out) / "summary.json").string() << "\n"
+            << "  models:  " << (fs::path(o.out) / "models").string() << "/\n";
+}
+
+}  // namespace
+
+void register_experiment_commands(CLI::App& app) {
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand(
+      "experiment",
+      "Run the paper's experiment (Table I) end to end: training episodes in every environment on\n"
+      "the prior model, one learned model per environment, the Experience Filter and its baselines\n"
+      "at the held-out environment for each training effort, evaluation trials, and the result\n"
+      "files (table1.md/.csv, trials.csv, summary.json, models/). Resumable: rerunning the same\n"
+      "command after an interruption reuses every finished stage (cached under OUT/cache, keyed by\n"
+      "content) and gives identical results.");
+  cmd->add_option("--config", o->config,
+                  "Experiment config (XML); default worlds/table1.xml, the paper's protocol");
+  cmd->add_option("--out", o->out, "Results folder")->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "Parallel episodes; 0 = every core")->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--holdout", o->holdout,
+                  "Override the held-out environment: VIS-DENSITY-BEHAVIOR, or 'all' for every one of the 18 in turn");
+  cmd->add_option("--trials", o->trials, "Override the trials per cell (seeds first_seed..first_seed+N-1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--kernel", o->kernel,
+                  "fixed: the gaussian kernel with the config's lengthscale (paper: 1); fitted: also report\n"
+                  "the filter with the lengthscale fitted by leave-one-environment-out likelihood")
+      ->check(CLI::IsMember({"fixed", "fitted"}));
+  cmd->add_flag("--per-axis", o->per_axis, "With --kernel fitted: fit one lengthscale per axis");
+  cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
+  cmd->callback([o] { run(*o); });
+}
 
 }  // namespace efsim::cli

@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
     std::cerr << "efsim: " << e.what() << "\n";
     std::cerr << "Run with --help for usage.\n";
     return 2;
+  } catch (const efsim::cli::ExitError& e) {
+    std::cerr << "efsim: " << e.what() << "\n";
+    return e.status;
   } catch (const std::exception& e) {
     std::cerr << "efsim: " << e.what() << "\n";
     return 1;

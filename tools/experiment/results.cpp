@@ -226,10 +226,11 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
       "claim, 'does not hold' when it is wholly against it, 'undecided' when it contains 0.";
   ordered_json claims = ordered_json::array();
   std::uint64_t salt = 0;
-  const auto compare = [&](const char* id, const char* statement, const std::string& a, const std::string& b,
-                           int min_effort) {
+  const auto compare = [&](const char* id, const char* title, const char* statement, const std::string& a,
+                           const std::string& b, int min_effort) {
     ordered_json claim;
     claim["id"] = id;
+    claim["title"] = title;
     claim["statement"] = statement;
     claim["min_effort"] = min_effort;
     for (int m = 0; m < 3; ++m) {
@@ -255,13 +256,14 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
     }
     claims.push_back(claim);
   };
-  compare("ef-beats-entire", "The Experience Filter beats Entire dataset once E >= 6", kExperienceFilter,
+  compare("ef-beats-entire", "EF < Entire dataset (E ≥ 6)", "The Experience Filter beats Entire dataset once E >= 6", kExperienceFilter,
           kEntireDataset, 6);
-  compare("ef-beats-nearest", "The Experience Filter beats Nearest neighbour once E >= 9", kExperienceFilter,
+  compare("ef-beats-nearest", "EF < Nearest neighbour (E ≥ 9)", "The Experience Filter beats Nearest neighbour once E >= 9", kExperienceFilter,
           kNearestNeighbour, 9);
   {
     ordered_json claim;
     claim["id"] = "ef-approaches-explicit";
+    claim["title"] = "EF approaches Explicit as E grows (EF(E max) − EF(E min) < 0)";
     claim["statement"] =
         "The Experience Filter approaches Explicit training as E grows: the gap EF(E) - Explicit shrinks "
         "from the smallest to the largest E (verdict); the remaining gap at the largest E is reported";
@@ -301,7 +303,7 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
     claims.push_back(claim);
   }
   if (std::any_of(trials.begin(), trials.end(), [](const TrialRow& t) { return t.method == kExperienceFilterFitted; }))
-    compare("fitted-vs-fixed-lengthscale", "Beyond the paper: the fitted lengthscale beats l = 1",
+    compare("fitted-vs-fixed-lengthscale", "EF fitted ℓ < EF ℓ = 1 (all E)", "Beyond the paper: the fitted lengthscale beats l = 1",
             kExperienceFilterFitted, kExperienceFilter, 0);
   summary["claims"] = claims;
   put("summary.json", summary.dump(2) + "\n");
@@ -345,7 +347,7 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
         if (!c.contains("metrics") || !c["metrics"].contains(m)) continue;
         const auto& j = c["metrics"][m];
         if (!j.contains("ci")) continue;
-        t += "| " + c["statement"].get<std::string>() + " | " + m + " | " + fmt(j["mean_difference"].get<double>()) +
+        t += "| " + c["title"].get<std::string>() + " | " + m + " | " + fmt(j["mean_difference"].get<double>()) +
              " | [" + fmt(j["ci"][0].get<double>()) + ", " + fmt(j["ci"][1].get<double>()) + "] | " +
              j["verdict"].get<std::string>() + " |\n";
       }

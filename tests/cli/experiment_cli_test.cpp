@@ -1,0 +1,92 @@
+// efsim experiment end to end on a tiny config: every output file and its
+// columns, a run killed mid-way and resumed gives byte-identical trials.csv,
+// and a bad config is refused with FILE:LINE: message.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/cli_runner.h"
+
+using namespace efsim::test;
+
+namespace {
+
+std::string tiny_config(const TempDir& dir) {
+  const std::string path = (dir / "tiny.xml").string();
+  write_text(path, std::string("<experiment>\n  <world file='") + EFSIM_SOURCE_DIR +
+                       "/worlds/t_intersection.xml'/>\n"
+                       "  <training environments='no-low-normal,yes-high-aggressive,no-high-cautious' seeds='0..5'/>\n"
+                       "  <evaluation holdout='no-low-normal' efforts='1,2' trials='3'/>\n"
+                       "  <statistics bootstrap_samples='200'/>\n</experiment>\n");
+  return path;
+}
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+}  // namespace
+
+TEST_CASE("experiment: a tiny config writes every result file with its columns") {
+  TempDir dir;
+  const auto cfg = tiny_config(dir);
+  const auto r = run_efsim("experiment --quiet --jobs 2 --config '" + cfg + "' --out '" + (dir / "res").string() + "'");
+  REQUIRE_MESSAGE(r.status == 0, r.err);
+  CHECK(r.out.find("table:") != std::string::npos);
+  const auto res = dir.path / "res";
+  CHECK(first_line(read_text(res / "trials.csv")) ==
+        "holdout,method,effort,seed,outcome,collisions,min_distance,collision_risk,discomfort,time_taken,"
+        "total_time,collision_risk_norm,discomfort_norm,time_taken_norm");
+  // (EF, entire, NN) × 2 efforts + explicit = 7 cells × 3 trials, plus the header.
+  const auto trials = read_text(res / "trials.csv");
+  CHECK(std::count(trials.begin(), trials.end(), '\n') == 22);
+  CHECK(first_line(read_text(res / "table1.csv")).rfind("holdout,method,effort,n,collision_risk_mean,collision_risk_std,", 0) == 0);
+  CHECK(read_text(res / "table1.md").find("| Explicit training | − |") != std::string::npos);
+  const auto summary = nlohmann::json::parse(read_text(res / "summary.json"));
+  CHECK(summary["claims"].size() == 3);
+  const auto run = nlohmann::json::parse(read_text(res / "run.json"));
+  CHECK(run["stages"].size() == 4);
+  CHECK(run["stages"][0]["episodes_run"] == 18);
+  for (const char* f : {"models/learned/yes-high-aggressive.json", "models/no-low-normal/experience-filter-E1.json",
+                        "models/no-low-normal/entire-dataset-E2.json", "models/no-low-normal/nearest-neighbour-E2.json",
+                        "models/no-low-normal/explicit-training.json", "config.xml"})
+    CHECK_MESSAGE(std::filesystem::exists(res / f), f);
+}
+
+TEST_CASE("experiment: killed mid-way and resumed gives byte-identical trials.csv") {
+  TempDir dir;
+  const auto cfg = tiny_config(dir);
+  const auto ref = run_efsim("experiment --quiet --jobs 1 --config '" + cfg + "' --out '" + (dir / "ref").string() + "'");
+  REQUIRE_MESSAGE(ref.status == 0, ref.err);
+  // Start a run, wait until its first training stage is on disk, then SIGTERM it.
+  const std::string out = (dir / "killed").string();
+  const std::string script =
+      "'" + std::string(EFSIM_BINARY) + "' experiment --quiet --jobs 1 --config '" + cfg + "' --out '" + out +
+      "' & pid=$!; i=0; while ! ls '" + out + "'/cache/training/*.hist >/dev/null 2>&1 && [ $i -lt 600 ]; do "
+      "sleep 0.01; i=$((i+1)); done; kill -TERM $pid; wait $pid; echo status=$?";
+  const int raw = std::system(("sh -c \"" + script + "\" > '" + (dir / "kill.log").string() + "' 2>&1").c_str());
+  REQUIRE(WIFEXITED(raw));
+  const std::string log = read_text(dir / "kill.log");
+  INFO(log);
+  CHECK(log.find("status=130") != std::string::npos);
+  CHECK(log.find("interrupted; rerun the same command to resume") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(std::filesystem::path(out) / "trials.csv"));
+  for (const auto& e : std::filesystem::recursive_directory_iterator(out))
+    CHECK_MESSAGE(e.path().filename().string().find(".tmp-") == std::string::npos, e.path().string());
+  const auto resumed = run_efsim("experiment --jobs 2 --config '" + cfg + "' --out '" + out + "'");
+  REQUIRE_MESSAGE(resumed.status == 0, resumed.err);
+  const auto run = nlohmann::json::parse(read_text(std::filesystem::path(out) / "run.json"));
+  CHECK(run["stages"][0]["episodes_cached"].get<int>() >= 6);  // the finished environment was reused
+  CHECK(read_text(std::filesystem::path(out) / "trials.csv") == read_text(dir / "ref" / "trials.csv"));
+}
+
+TEST_CASE("experiment: a bad config is refused with FILE:LINE: message and status 1") {
+  TempDir dir;
+  write_text(dir / "bad.xml", "<experiment>\n<world file='w.xml'/>\n<evaluation trials='0'/>\n</experiment>\n");
+  const auto r = run_efsim("experiment --config '" + (dir / "bad.xml").string() + "' --out '" + (dir / "o").string() + "'");
+  CHECK(r.status == 1);
+  CHECK(r.err == "efsim: " + (dir / "bad.xml").string() +
+                     ":3: <evaluation>: attribute 'trials': 0 is out of range [1, 1e+06]\n");
+  CHECK_FALSE(std::filesystem::exists(dir / "o" / "trials.csv"));
+  const auto u = run_efsim("experiment --trails 3");
+  CHECK(u.status == 2);
+}
