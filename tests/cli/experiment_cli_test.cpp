@@ -63,7 +63,8 @@ TEST_CASE("experiment: killed mid-way and resumed gives byte-identical trials.cs
       "'" + std::string(EFSIM_BINARY) + "' experiment --quiet --jobs 1 --config '" + cfg + "' --out '" + out +
       "' & pid=$!; i=0; while ! ls '" + out + "'/cache/training/*.hist >/dev/null 2>&1 && [ $i -lt 600 ]; do "
       "sleep 0.01; i=$((i+1)); done; kill -TERM $pid; wait $pid; echo status=$?";
-  const int raw = std::system(("sh -c \"" + script + "\" > '" + (dir / "kill.log").string() + "' 2>&1").c_str());
+  write_text(dir / "kill.sh", script + "\n");
+  const int raw = std::system(("sh '" + (dir / "kill.sh").string() + "' > '" + (dir / "kill.log").string() + "' 2>&1").c_str());
   REQUIRE(WIFEXITED(raw));
   const std::string log = read_text(dir / "kill.log");
   INFO(log);
