@@ -7,6 +7,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -298,6 +299,7 @@ Image SceneRenderer::render(const sim::StaticScene& scene, const sim::Snapshot& 
   Image img = Image::from_bottom_up(ctx_.pixels().data(), o.width, o.height);
 
   const int s = o.text_scale;
+  std::vector<std::array<int, 4>> placed;  // x, y, w, h of the badges drawn so far
   if (o.overlays.dcs)
     for (const auto& badge : o.badges) {
       const auto v = std::find_if(snap.vehicles.begin(), snap.vehicles.end(),
@@ -309,8 +311,21 @@ Image SceneRenderer::render(const sim::StaticScene& scene, const sim::Snapshot& 
                                (badge.text.empty() ? "" : "\n" + badge.text);
       Rgba bg = action_colour(badge.action);
       bg.a = 210;
-      draw_label(img, static_cast<int>(p.x) + 6 * s, static_cast<int>(p.y) - 14 * s, text,
-                 colours::text_dark, bg, s, 2 * s);
+      // Rivals bunch up near the junction: push a badge down until it no
+      // longer overlaps one already placed, so every label stays readable.
+      const auto size = measure_text(text, s);
+      const int w = size.width + 4 * s, h = size.height + 4 * s;
+      int bx = static_cast<int>(p.x) + 6 * s, by = static_cast<int>(p.y) - 14 * s;
+      for (bool moved = true; moved;) {
+        moved = false;
+        for (const auto& r : placed)
+          if (bx < r[0] + r[2] && r[0] < bx + w && by < r[1] + r[3] && r[1] < by + h) {
+            by = r[1] + r[3] + s;
+            moved = true;
+          }
+      }
+      placed.push_back({bx, by, w, h});
+      draw_label(img, bx, by, text, colours::text_dark, bg, s, 2 * s);
     }
   int y = 8;
   if (o.caption) {
