@@ -83,9 +83,9 @@ void run_filter(const FilterArgs& a) {
     for (double l : opt.lengthscales) std::printf(" %g", l);
     std::printf(")");
   }
-  std::printf("\n  %-22s %-18s %s\n", "source", "model", "weight");
+  std::printf("\n  %-20s %-9s %s\n", "source", "weight", "model file");
   for (std::size_t i = 0; i < sources.size(); ++i)
-    std::printf("  %-22s %-18s %.6f\n", sources[i].env.c_str(), a.models[i].c_str(), r.weights[i]);
+    std::printf("  %-20s %.6f  %s\n", sources[i].env.c_str(), r.weights[i], a.models[i].c_str());
   pl::save_model(a.out, r.model);
   std::printf("wrote filtered model %s\n", a.out.c_str());
 }
