@@ -1,8 +1,149 @@
-// efsim subcommands of the "model" group (see commands.h).
+// efsim subcommands of the "model" group (see commands.h): export the prior
+// (or a learned/filtered) model as .pomdp, solve any .pomdp with QMDP into a
+// pomdp-solve .alpha file, and summarize a .pomdp.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "planner/alpha_file.h"
+#include "planner/model_file.h"
+#include "planner/pomdp_file.h"
+#include "planner/qmdp.h"
+#include "planner/stop_uncontrolled.h"
 #include "tools/efsim/commands.h"
 
 namespace efsim::cli {
 
-void register_model_commands(CLI::App& /*app*/) {}
+namespace {
+
+using planner::Pomdp;
+
+// A StopUncontrolledParams JSON file; JSON syntax errors become FILE:LINE.
+planner::StopUncontrolledParams read_params(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open for reading");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    int line = 1;
+    for (std::size_t i = 0; i < text.size() && i + 1 < e.byte; ++i) line += text[i] == '\n';
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": malformed JSON: " + e.what());
+  }
+  try {
+    return j.get<planner::StopUncontrolledParams>();
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+}
+
+std::size_t nonzeros(const std::vector<planner::SparseRows>& m) {
+  std::size_t n = 0;
+  for (const auto& rows : m) n += rows.entries.size();
+  return n;
+}
+
+void add_export(CLI::App& group) {
+  struct Opts {
+    std::string model, params, out;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = group.add_subcommand(
+      "export",
+      "Write the stop-uncontrolled model as a Cassandra .pomdp file: the SPEC prior (optionally\n"
+      "with parameters from --params) or a learned/filtered model file (--model).");
+  auto* model = cmd->add_option("--model", o->model,
+                                "Learned or filtered model file (JSON, efsim-model) to export instead "
+                                "of the prior")
+                    ->check(CLI::ExistingFile);
+  cmd->add_option("--params", o->params,
+                  "JSON object of prior parameters (keys: discount, pos_stays, pos_stays_edge, "
+                  "blocking_changes, aggressiveness_changes, clr_line_of_sight_changes, obs_p_ego_pos, "
+                  "obs_p_rival_pos, obs_p_blocking, obs_p_aggressiveness, obs_p_line_of_sight, "
+                  "reward_stop, reward_edge, reward_go, reward_goal, reward_crash, "
+                  "reward_blocking_not_stop, reward_edge_occluded); missing keys keep the SPEC defaults")
+      ->check(CLI::ExistingFile)
+      ->excludes(model);
+  cmd->add_option("--out", o->out, "Output .pomdp file (written atomically)")->required();
+  cmd->callback([o] {
+    Pomdp m;
+    if (!o->model.empty()) m = planner::load_model_pomdp(o->model);
+    else if (!o->params.empty()) m = planner::make_stop_uncontrolled(read_params(o->params));
+    else m = planner::make_stop_uncontrolled();
+    planner::write_pomdp_file(o->out, m);
+    std::cerr << "wrote " << o->out << " (" << m.num_states() << " states, " << m.num_actions()
+              << " actions, " << m.num_observations() << " observations)\n";
+  });
+}
+
+void add_solve(CLI::App& group) {
+  struct Opts {
+    std::string pomdp, out;
+    double tolerance = 1e-4;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = group.add_subcommand(
+      "solve",
+      "Solve any .pomdp file with QMDP (value iteration on the underlying MDP) and write one\n"
+      "alpha vector per action in pomdp-solve's .alpha format. Prints iterations and the final\n"
+      "Bellman residual to stderr.");
+  cmd->add_option("--pomdp", o->pomdp, "Input .pomdp file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Output .alpha file (written atomically)")->required();
+  cmd->add_option("--tolerance", o->tolerance, "Stop when the max-norm Bellman residual is below this")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->callback([o] {
+    const Pomdp m = planner::read_pomdp_file(o->pomdp);
+    const planner::QmdpPolicy p = planner::solve_qmdp(m, o->tolerance);
+    planner::write_alpha_file(o->out, p);
+    std::fprintf(stderr, "QMDP: %d iterations, residual %.3g\n", p.iterations, p.residual);
+    if (!(p.residual < o->tolerance))
+      throw std::runtime_error(o->pomdp + ": QMDP did not converge (residual " +
+                               std::to_string(p.residual) + ")");
+  });
+}
+
+void add_info(CLI::App& group) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* cmd = group.add_subcommand(
+      "info",
+      "Summarize a .pomdp file: sizes, nonzeros of T and Z, discount, and the QMDP action and\n"
+      "values at its start belief (uniform when the file gives none).");
+  cmd->add_option("--pomdp", *path, "Input .pomdp file")->required()->check(CLI::ExistingFile);
+  cmd->callback([path] {
+    const Pomdp m = planner::read_pomdp_file(*path);
+    const planner::QmdpPolicy p = planner::solve_qmdp(m);
+    std::vector<double> b = m.start;
+    if (b.empty()) b.assign(m.num_states(), 1.0 / static_cast<double>(m.num_states()));
+    const auto values = p.values(b);
+    const int a = p.action(b);
+    std::printf("states: %zu\nactions: %zu\nobservations: %zu\n", m.num_states(), m.num_actions(),
+                m.num_observations());
+    std::printf("T nonzeros: %zu\nZ nonzeros: %zu\ndiscount: %.17g\n", nonzeros(m.T), nonzeros(m.Z),
+                m.discount);
+    std::printf("start: %s\n", m.start.empty() ? "uniform" : "given");
+    std::printf("QMDP: %d iterations, residual %.3g\n", p.iterations, p.residual);
+    std::printf("QMDP action at start: %s\n", m.action_names[static_cast<std::size_t>(a)].c_str());
+    for (std::size_t k = 0; k < values.size(); ++k)
+      std::printf("value %s: %.6f\n", m.action_names[k].c_str(), values[k]);
+  });
+}
+
+}  // namespace
+
+void register_model_commands(CLI::App& app) {
+  CLI::App* group = app.add_subcommand("model", "Export, solve and inspect POMDP models (.pomdp, .alpha)");
+  group->require_subcommand(1);
+  add_export(*group);
+  add_solve(*group);
+  add_info(*group);
+}
 
 }  // namespace efsim::cli
