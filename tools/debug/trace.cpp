@@ -1,0 +1,308 @@
+// The planner debug trace (see trace.h).
+#include "tools/debug/trace.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace efsim::debug {
+namespace {
+
+using planner::Action;
+using planner::DecisionReason;
+
+const char* position_name(planner::Position p) {
+  return planner::stop_uncontrolled_space().factor(0).values.at(static_cast<std::size_t>(p)).c_str();
+}
+
+// --- reading: every accessor names the line and the field ---------------
+struct LineContext {
+  const std::string& source;
+  int line;
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(source + ":" + std::to_string(line) + ": " + what);
+  }
+};
+
+const nlohmann::ordered_json& field(const LineContext& c, const nlohmann::ordered_json& obj, const char* key, const std::string& where) {
+  if (!obj.is_object()) c.fail(where + ": not an object");
+  const auto it = obj.find(key);
+  if (it == obj.end()) c.fail("missing field '" + where + (where.empty() ? "" : ".") + key + "'");
+  return *it;
+}
+std::string path_of(const std::string& where, const char* key) { return where.empty() ? key : where + "." + key; }
+
+double number(const LineContext& c, const nlohmann::ordered_json& obj, const char* key, const std::string& where = "") {
+  const auto& v = field(c, obj, key, where);
+  if (!v.is_number()) c.fail("field '" + path_of(where, key) + "' is not a number");
+  return v.get<double>();
+}
+int integer(const LineContext& c, const nlohmann::ordered_json& obj, const char* key, const std::string& where = "") {
+  const auto& v = field(c, obj, key, where);
+  if (!v.is_number_integer()) c.fail("field '" + path_of(where, key) + "' is not an integer");
+  return v.get<int>();
+}
+bool boolean(const LineContext& c, const nlohmann::ordered_json& obj, const char* key, const std::string& where = "") {
+  const auto& v = field(c, obj, key, where);
+  if (!v.is_boolean()) c.fail("field '" + path_of(where, key) + "' is not true/false");
+  return v.get<bool>();
+}
+std::string text(const LineContext& c, const nlohmann::ordered_json& obj, const char* key, const std::string& where = "") {
+  const auto& v = field(c, obj, key, where);
+  if (!v.is_string()) c.fail("field '" + path_of(where, key) + "' is not a string");
+  return v.get<std::string>();
+}
+Action action(const LineContext& c, const nlohmann::ordered_json& obj, const char* key, const std::string& where = "") {
+  const std::string s = text(c, obj, key, where);
+  try {
+    return planner::parse_action(s);
+  } catch (const std::exception&) {
+    c.fail("field '" + path_of(where, key) + "': unknown action '" + s + "' (want stop, edge or go)");
+  }
+}
+
+DcTrace parse_dc(const LineContext& c, const nlohmann::ordered_json& j, const std::string& where) {
+  DcTrace d;
+  d.rival = integer(c, j, "rival", where);
+  d.perceived = boolean(c, j, "perceived", where);
+  d.created = boolean(c, j, "created", where);
+  const auto& obs = field(c, j, "observation", where);
+  if (!obs.is_null()) {
+    if (!obs.is_object()) c.fail("field '" + where + ".observation' is neither an object nor null");
+    std::vector<std::pair<std::string, std::string>> o;
+    for (const auto& [k, v] : obs.items()) {
+      if (!v.is_string()) c.fail("field '" + where + ".observation." + k + "' is not a string");
+      o.emplace_back(k, v.get<std::string>());
+    }
+    d.observation = std::move(o);
+  }
+  const auto& belief = field(c, j, "belief", where);
+  const std::string bw = where + ".belief";
+  const auto& margs = field(c, belief, "marginals", bw);
+  if (!margs.is_object()) c.fail("field '" + bw + ".marginals' is not an object");
+  for (const auto& [f, vals] : margs.items()) {
+    if (!vals.is_object() || vals.empty()) c.fail("field '" + bw + ".marginals." + f + "' is not a non-empty object");
+    planner::FactorMarginal m;
+    m.factor = f;
+    for (const auto& [v, p] : vals.items()) {
+      if (!p.is_number()) c.fail("field '" + bw + ".marginals." + f + "." + v + "' is not a number");
+      m.values.emplace_back(v, p.get<double>());
+    }
+    d.marginals.push_back(std::move(m));
+  }
+  const auto& top = field(c, belief, "top", bw);
+  if (!top.is_array()) c.fail("field '" + bw + ".top' is not an array");
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    const std::string tw = bw + ".top[" + std::to_string(i) + "]";
+    planner::StateProbability sp;
+    sp.name = text(c, top[i], "state", tw);
+    sp.index = static_cast<std::size_t>(integer(c, top[i], "index", tw));
+    sp.p = number(c, top[i], "p", tw);
+    d.top.push_back(std::move(sp));
+  }
+  const auto& values = field(c, j, "values", where);
+  const std::string vw = where + ".values";
+  for (int a = 0; a < planner::kNumActions; ++a)
+    d.values[static_cast<std::size_t>(a)] = number(c, values, planner::action_name(static_cast<Action>(a)), vw);
+  d.wanted = action(c, j, "wanted", where);
+  d.fallback = boolean(c, j, "fallback", where);
+  return d;
+}
+
+TraceStep parse_step(const LineContext& c, const nlohmann::ordered_json& j) {
+  if (!j.is_object()) c.fail("a trace line must be a JSON object");
+  TraceStep s;
+  s.t = number(c, j, "t");
+  s.step = integer(c, j, "step");
+  const auto& ego = field(c, j, "ego", "");
+  s.x = number(c, ego, "x", "ego");
+  s.y = number(c, ego, "y", "ego");
+  s.yaw = number(c, ego, "yaw", "ego");
+  s.speed = number(c, ego, "speed", "ego");
+  s.position = text(c, ego, "position", "ego");
+  s.applied = action(c, ego, "applied", "ego");
+  s.planned = action(c, ego, "planned", "ego");
+  const auto& by = field(c, ego, "decided_by", "ego");
+  if (by.is_string() && by.get<std::string>() == planner::reason_name(DecisionReason::stop_sign_rule)) {
+    s.decided_by.reason = DecisionReason::stop_sign_rule;
+  } else if (by.is_string() && by.get<std::string>() == planner::reason_name(DecisionReason::no_dc)) {
+    s.decided_by.reason = DecisionReason::no_dc;
+  } else if (by.is_object()) {
+    s.decided_by.reason = DecisionReason::decision_component;
+    s.decided_by.rival = integer(c, by, "dc", "ego.decided_by");
+  } else {
+    c.fail("field 'ego.decided_by' must be \"stop-sign rule\", \"no DC -> go\" or {\"dc\": rival}");
+  }
+  s.visibility = number(c, j, "visibility");
+  s.released = boolean(c, j, "released");
+  const auto& dcs = field(c, j, "dcs", "");
+  if (!dcs.is_array()) c.fail("field 'dcs' is not an array");
+  for (std::size_t i = 0; i < dcs.size(); ++i) s.dcs.push_back(parse_dc(c, dcs[i], "dcs[" + std::to_string(i) + "]"));
+  const auto& dropped = field(c, j, "dropped", "");
+  if (!dropped.is_array()) c.fail("field 'dropped' is not an array");
+  for (const auto& d : dropped) {
+    if (!d.is_number_integer()) c.fail("field 'dropped' holds a non-integer");
+    s.dropped.push_back(d.get<int>());
+  }
+  if (s.decided_by.reason == DecisionReason::decision_component) {
+    bool found = false;
+    for (const auto& d : s.dcs) found = found || d.rival == s.decided_by.rival;
+    if (!found) c.fail("decided_by names rival " + std::to_string(s.decided_by.rival) + ", which has no DC here");
+  }
+  return s;
+}
+
+}  // namespace
+
+int deciding_dc(const std::vector<DcTrace>& dcs, Action action) {
+  for (const auto& d : dcs)
+    if (d.wanted == action) return d.rival;
+  return -1;
+}
+
+TraceStep trace_step(const agents::StepView& v) {
+  if (!v.snapshot || !v.decision || !v.components || v.snapshot->vehicles.empty())
+    throw std::invalid_argument("trace: incomplete step view (no snapshot, decision or components)");
+  const auto& space = planner::stop_uncontrolled_space();
+  TraceStep s;
+  s.step = v.step;
+  s.t = v.t;
+  const auto& ego = v.snapshot->vehicles.front();  // the ego comes first
+  s.x = ego.box.pose.p.x;
+  s.y = ego.box.pose.p.y;
+  s.yaw = ego.box.pose.yaw;
+  s.speed = ego.speed;
+  s.position = position_name(v.ego_position);
+  s.applied = v.applied;
+  s.planned = v.decision->planned;
+  s.visibility = v.snapshot->visibility;
+  s.released = v.released;
+  s.dropped = v.decision->dropped;
+  for (const auto& dc : v.decision->dcs) {
+    DcTrace d;
+    d.rival = dc.rival_id;
+    d.perceived = dc.observed;
+    d.created = dc.created;
+    if (dc.observed) d.observation = planner::tuple_values(space, static_cast<std::size_t>(dc.observation));
+    const auto it = v.components->find(dc.rival_id);
+    if (it == v.components->end())
+      throw std::invalid_argument("trace: DC of rival " + std::to_string(dc.rival_id) + " has no belief");
+    d.marginals = planner::marginals(space, it->second.belief);
+    d.top = planner::top_states(space, it->second.belief, 3);
+    if (dc.values.size() != d.values.size())
+      throw std::invalid_argument("trace: DC of rival " + std::to_string(dc.rival_id) + " has " +
+                                  std::to_string(dc.values.size()) + " action values, want 3");
+    for (std::size_t a = 0; a < d.values.size(); ++a) d.values[a] = dc.values[a];
+    d.wanted = dc.wanted;
+    d.fallback = dc.fallback;
+    s.dcs.push_back(std::move(d));
+  }
+  s.decided_by.reason = v.decision->reason;
+  if (s.decided_by.reason == DecisionReason::decision_component) {
+    s.decided_by.rival = deciding_dc(s.dcs, s.applied);
+    if (s.decided_by.rival != v.decision->deciding_rival)
+      throw std::invalid_argument("trace: step " + std::to_string(v.step) + ": MODIA's deciding rival " +
+                                  std::to_string(v.decision->deciding_rival) + " is not the safest DC wanting " +
+                                  planner::action_name(s.applied) + " (" + std::to_string(s.decided_by.rival) + ")");
+  }
+  return s;
+}
+
+nlohmann::ordered_json to_json(const TraceStep& s) {
+  using oj = nlohmann::ordered_json;
+  oj ego;
+  ego["x"] = s.x;
+  ego["y"] = s.y;
+  ego["yaw"] = s.yaw;
+  ego["speed"] = s.speed;
+  ego["position"] = s.position;
+  ego["applied"] = planner::action_name(s.applied);
+  ego["planned"] = planner::action_name(s.planned);
+  if (s.decided_by.reason == DecisionReason::decision_component)
+    ego["decided_by"] = oj{{"dc", s.decided_by.rival}};
+  else
+    ego["decided_by"] = planner::reason_name(s.decided_by.reason);
+  oj dcs = oj::array();
+  for (const auto& d : s.dcs) {
+    oj j;
+    j["rival"] = d.rival;
+    j["perceived"] = d.perceived;
+    j["created"] = d.created;
+    if (d.observation) {
+      oj o = oj::object();
+      for (const auto& [f, v] : *d.observation) o[f] = v;
+      j["observation"] = o;
+    } else {
+      j["observation"] = nullptr;
+    }
+    oj margs = oj::object();
+    for (const auto& m : d.marginals) {
+      oj vals = oj::object();
+      for (const auto& [v, p] : m.values) vals[v] = p;
+      margs[m.factor] = vals;
+    }
+    oj top = oj::array();
+    for (const auto& t : d.top) top.push_back(oj{{"state", t.name}, {"index", t.index}, {"p", t.p}});
+    j["belief"] = oj{{"marginals", margs}, {"top", top}};
+    oj values;
+    for (int a = 0; a < planner::kNumActions; ++a)
+      values[planner::action_name(static_cast<Action>(a))] = d.values[static_cast<std::size_t>(a)];
+    j["values"] = values;
+    j["wanted"] = planner::action_name(d.wanted);
+    j["fallback"] = d.fallback;
+    dcs.push_back(std::move(j));
+  }
+  oj out;
+  out["t"] = s.t;
+  out["step"] = s.step;
+  out["ego"] = ego;
+  out["visibility"] = s.visibility;
+  out["released"] = s.released;
+  out["dcs"] = dcs;
+  out["dropped"] = s.dropped;
+  return out;
+}
+
+std::string trace_line(const TraceStep& s) { return to_json(s).dump(); }
+
+std::string TraceRecorder::jsonl() const {
+  std::string out;
+  for (const auto& s : steps_) {
+    out += trace_line(s);
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<TraceStep> parse_trace(const std::string& content, const std::string& source) {
+  std::vector<TraceStep> steps;
+  std::istringstream in(content);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const LineContext c{source, n};
+    nlohmann::ordered_json j;
+    try {
+      j = nlohmann::ordered_json::parse(line);
+    } catch (const nlohmann::ordered_json::parse_error& e) {
+      c.fail(std::string("malformed JSON: ") + e.what());
+    }
+    steps.push_back(parse_step(c, j));
+    if (steps.size() > 1 && !(steps.back().t > steps[steps.size() - 2].t))
+      c.fail("time " + std::to_string(steps.back().t) + " does not increase");
+  }
+  if (steps.empty()) throw std::runtime_error(source + ": empty trace (no step)");
+  return steps;
+}
+
+std::vector<TraceStep> read_trace(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(path + ": cannot open trace");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse_trace(ss.str(), path);
+}
+
+}  // namespace efsim::debug
