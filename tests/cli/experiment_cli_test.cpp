@@ -48,8 +48,34 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
   CHECK(run["stages"][0]["episodes_run"] == 18);
   for (const char* f : {"models/learned/yes-high-aggressive.json", "models/no-low-normal/experience-filter-E1.json",
                         "models/no-low-normal/entire-dataset-E2.json", "models/no-low-normal/nearest-neighbour-E2.json",
-                        "models/no-low-normal/explicit-training.json", "config.xml"})
+                        "models/no-low-normal/explicit-training.json", "config.xml", "report.html"})
     CHECK_MESSAGE(std::filesystem::exists(res / f), f);
+  // The report references only files that exist, and has the pictures it promises.
+  const std::string html = read_text(res / "report.html");
+  int refs = 0;
+  for (std::size_t at = html.find("src=\""); at != std::string::npos; at = html.find("src=\"", at + 1)) {
+    const auto end = html.find('"', at + 5);
+    const std::string ref = html.substr(at + 5, end - at - 5);
+    CHECK_MESSAGE(std::filesystem::exists(res / ref), ref);
+    ++refs;
+  }
+  CHECK(refs == 7);  // 3 policy maps + 4 sample episodes (one per method)
+  CHECK(html.find("<svg") != std::string::npos);
+  CHECK(html.find("Explicit training") != std::string::npos);
+  // efsim report rewrites it from the results folder alone (no --world: no snapshots).
+  const auto rep = run_efsim("report --results '" + res.string() + "' --out '" + (dir / "r.html").string() + "'");
+  REQUIRE_MESSAGE(rep.status == 0, rep.err);
+  CHECK(read_text(dir / "r.html").find("episode_") == std::string::npos);
+  CHECK(std::filesystem::exists(dir.path / "r_files" / "policy_map_0.png"));
+}
+
+TEST_CASE("report: a folder without results is refused") {
+  TempDir dir;
+  const auto r = run_efsim("report --results '" + dir.path.string() + "'");
+  CHECK(r.status == 1);
+  CHECK(r.err == "efsim: " + (dir.path / "table1.csv").string() +
+                     ": cannot read (is this an efsim experiment results folder?)\n");
+  CHECK(run_efsim("report --results '" + (dir / "none").string() + "'").status == 2);
 }
 
 TEST_CASE("experiment: killed mid-way and resumed gives byte-identical trials.csv") {

@@ -15,7 +15,12 @@
 #include "tools/experiment/episode_source.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/files.h"
+#include "tools/experiment/episode_frames.h"
 #include "tools/experiment/interrupt.h"
+#include "agents/episode.h"
+#include "planner/model_file.h"
+#include "planner/qmdp.h"
+#include "render/report.h"
 #include "worlds/world_file.h"
 
 namespace efsim::cli {
@@ -30,10 +35,29 @@ std::string default_config() {
   return std::string(EFSIM_SOURCE_DIR) + "/worlds/table1.xml";
 }
 
+// The report's sample-episode pictures: top-down frames every 2 s with the
+// route and each decision component's badge.
+render::EpisodeSnapshots snapshots_of(std::shared_ptr<const agents::Scenario> scenario) {
+  return [scenario](const std::string& env, std::uint64_t seed, const fs::path& model_file) {
+    const auto pomdp = planner::load_model_pomdp(model_file.string());
+    const auto policy = planner::solve_qmdp(pomdp);
+    render::FrameOptions o;
+    o.width = 960;
+    o.height = 540;
+    o.overlays = render::parse_overlays("route,dcs");
+    experiment::FrameCapture capture({}, 2.0, o);
+    agents::run_episode(*scenario, agents::select_environment(*scenario, env), seed, pomdp, policy, {}, &capture);
+    std::vector<std::pair<std::string, render::Image>> frames;
+    for (std::size_t i = 0; i < capture.frames().size(); ++i)
+      frames.emplace_back(capture.captions()[i], capture.frames()[i]);
+    return frames;
+  };
+}
+
 struct Opts {
   std::string config, out = "results", holdout, kernel;
   int jobs = 0, trials = 0;
-  bool per_axis = false, quiet = false;
+  bool per_axis = false, quiet = false, no_report = false;
 };
 
 void run(const Opts& o) {
@@ -96,6 +120,15 @@ void run(const Opts& o) {
                              {"episodes_cached", t.episodes_cached}});
   write_file_atomic(fs::path(o.out) / "run.json", run.dump(2) + "\n");
 
+  fs::path report;
+  if (!o.no_report) {
+    render::ReportOptions rep;
+    rep.results = o.out;
+    rep.html = fs::path(o.out) / "report.html";
+    rep.snapshots = snapshots_of(scenario);
+    rep.snapshot_seed = config.first_trial_seed;
+    report = render::write_report(rep).front();
+  }
   std::cout << "efsim experiment: done in " << std::fixed;
   std::cout.precision(1);
   std::cout << wall << " s";
@@ -104,6 +137,23 @@ void run(const Opts& o) {
             << "  trials:  " << (fs::path(o.out) / "trials.csv").string() << "\n"
             << "  claims:  " << (fs::path(o.out) / "summary.json").string() << "\n"
             << "  models:  " << (fs::path(o.out) / "models").string() << "/\n";
+  if (!report.empty()) std::cout << "  report:  " << report.string() << "\n";
+}
+
+struct ReportOpts {
+  std::string results, out, world;
+  std::uint64_t seed = 0;
+};
+
+void run_report(const ReportOpts& o) {
+  render::ReportOptions rep;
+  rep.results = o.results;
+  rep.html = o.out.empty() ? fs::path(o.results) / "report.html" : fs::path(o.out);
+  if (!o.world.empty())
+    rep.snapshots = snapshots_of(std::make_shared<const agents::Scenario>(worlds::load_world(o.world)));
+  rep.snapshot_seed = o.seed;
+  const auto files = render::write_report(rep);
+  for (const auto& f : files) std::cout << f.string() << "\n";
 }
 
 }  // namespace
@@ -132,7 +182,22 @@ void register_experiment_commands(CLI::App& app) {
       ->check(CLI::IsMember({"fixed", "fitted"}));
   cmd->add_flag("--per-axis", o->per_axis, "With --kernel fitted: fit one lengthscale per axis");
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
+  cmd->add_flag("--no-report", o->no_report, "Skip the HTML report (OUT/report.html)");
   cmd->callback([o] { run(*o); });
+
+  auto r = std::make_shared<ReportOpts>();
+  CLI::App* rep = app.add_subcommand(
+      "report",
+      "Write one offline HTML page from an experiment's results folder: the results table and\n"
+      "verdicts, charts of each metric against training effort per method with error bars, policy\n"
+      "maps of the prior, Experience Filter and explicitly trained models, and (with --world)\n"
+      "snapshots of a sample episode per method. Pictures go in a folder beside the page.");
+  rep->add_option("--results", r->results, "The folder efsim experiment wrote")->required()->check(CLI::ExistingDirectory);
+  rep->add_option("--out", r->out, "The page to write; default RESULTS/report.html");
+  rep->add_option("--world", r->world, "World file for the sample-episode snapshots (omit: no snapshots)")
+      ->check(CLI::ExistingFile);
+  rep->add_option("--seed", r->seed, "Seed of the sample episode")->capture_default_str();
+  rep->callback([r] { run_report(*r); });
 }
 
 }  // namespace efsim::cli

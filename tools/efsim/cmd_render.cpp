@@ -18,6 +18,7 @@
 #include "render/policy_map.h"
 #include "render/scene_renderer.h"
 #include "tools/efsim/commands.h"
+#include "tools/experiment/episode_frames.h"
 #include "worlds/world_file.h"
 
 namespace efsim::cli {
@@ -58,81 +59,6 @@ std::vector<double> parse_times(const std::string& s) {
   return t;
 }
 
-std::string time_name(double t) {
-  char b[32];
-  std::snprintf(b, sizeof b, "t%06.2f.png", t);
-  return b;
-}
-
-// Captures and renders the steps at the requested times while the episode runs.
-class FrameCapture : public agents::StepObserver {
- public:
-  FrameCapture(std::vector<double> times, double every, render::FrameOptions options,
-               std::filesystem::path out)
-      : times_(std::move(times)), every_(every), options_(std::move(options)),
-        out_(std::move(out)), renderer_(options_.width, options_.height) {}
-
-  void on_step(const agents::StepView& v) override {
-    if (!want(v.t)) return;
-    render::FrameOptions o = options_;
-    o.ego_action = planner::action_name(v.applied);
-    if (v.decision && v.components) {
-      const auto& space = planner::stop_uncontrolled_space();
-      for (const auto& dc : v.decision->dcs) {
-        render::DcBadge badge{dc.rival_id, planner::action_name(dc.wanted), ""};
-        if (const auto it = v.components->find(dc.rival_id); it != v.components->end()) {
-          const auto& b = it->second.belief;
-          const auto best = std::max_element(b.begin(), b.end()) - b.begin();
-          char p[16];
-          std::snprintf(p, sizeof p, " %.2f", b[best]);
-          badge.text = space.name(static_cast<std::size_t>(best)) + p;
-        }
-        o.badges.push_back(badge);
-      }
-    }
-    const auto img = renderer_.render(*v.scene, *v.snapshot, o);
-    const auto path = out_ / time_name(v.t);
-    render::write_png(path, img);
-    frames_.push_back(img);
-    char cap[48];
-    std::snprintf(cap, sizeof cap, "t = %.2f s  %s", v.t, o.ego_action.c_str());
-    captions_.push_back(cap);
-    written_.push_back(path);
-  }
-
-  const std::vector<render::Image>& frames() const { return frames_; }
-  const std::vector<std::string>& captions() const { return captions_; }
-  const std::vector<std::filesystem::path>& written() const { return written_; }
-  std::vector<double> missed() const {
-    return {times_.begin() + static_cast<std::ptrdiff_t>(next_), times_.end()};
-  }
-
- private:
-  // The first step at or after each requested time (steps are 0.05 s apart).
-  bool want(double t) {
-    constexpr double eps = 1e-6;
-    if (every_ > 0) {
-      if (t + eps >= next_every_) {
-        while (next_every_ <= t + eps) next_every_ += every_;
-        return true;
-      }
-      return false;
-    }
-    bool hit = false;
-    while (next_ < times_.size() && t + eps >= times_[next_]) ++next_, hit = true;
-    return hit;
-  }
-  std::vector<double> times_;
-  std::size_t next_ = 0;
-  double every_ = 0, next_every_ = 0;
-  render::FrameOptions options_;
-  std::filesystem::path out_;
-  render::SceneRenderer renderer_;
-  std::vector<render::Image> frames_;
-  std::vector<std::string> captions_;
-  std::vector<std::filesystem::path> written_;
-};
-
 void add_render(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "render", "Run one seeded episode and write offscreen snapshots (PNG) at chosen times, "
@@ -168,7 +94,7 @@ void add_render(CLI::App& app) {
                                         : planner::load_model_pomdp(a->model);
     const auto policy = planner::solve_qmdp(pomdp);
     std::filesystem::create_directories(a->out);
-    FrameCapture capture(times, a->every, o, a->out);
+    experiment::FrameCapture capture(times, a->every, o, a->out);
     agents::EpisodeOptions eo;
     eo.record_rays = o.overlays.rays;
     const auto result = agents::run_episode(scenario, env, a->seed, pomdp, policy, eo, &capture);

@@ -1,0 +1,301 @@
+#include "render/report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "planner/model_file.h"
+#include "planner/qmdp.h"
+#include "planner/stop_uncontrolled.h"
+#include "render/policy_map.h"
+#include "render/svg_plot.h"
+
+namespace efsim::render {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(p.string() + ": cannot read (is this an efsim experiment results folder?)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '&': o += "&amp;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+using Row = std::map<std::string, std::string>;
+
+// table1.csv as rows keyed by column name; FILE:LINE errors for short rows.
+std::vector<Row> read_table(const fs::path& p) {
+  std::istringstream in(slurp(p));
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<Row> rows;
+  std::size_t n = 0;
+  const auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::stringstream ss(l);
+    std::string x;
+    while (std::getline(ss, x, ',')) f.push_back(x);
+    if (!l.empty() && l.back() == ',') f.emplace_back();
+    return f;
+  };
+  while (std::getline(in, line)) {
+    ++n;
+    if (n == 1) {
+      header = split(line);
+      for (const char* need : {"holdout", "method", "effort", "n", "collision_risk_mean", "collision_risk_std",
+                               "discomfort_mean", "discomfort_std", "time_taken_mean", "time_taken_std"})
+        if (std::find(header.begin(), header.end(), need) == header.end())
+          throw std::runtime_error(p.string() + ":1: missing column '" + need + "'");
+      continue;
+    }
+    const auto f = split(line);
+    if (f.size() != header.size())
+      throw std::runtime_error(p.string() + ":" + std::to_string(n) + ": expected " + std::to_string(header.size()) +
+                               " fields, found " + std::to_string(f.size()));
+    Row r;
+    for (std::size_t i = 0; i < f.size(); ++i) r[header[i]] = f[i];
+    rows.push_back(r);
+  }
+  if (header.empty()) throw std::runtime_error(p.string() + ":1: empty table");
+  return rows;
+}
+
+double num(const Row& r, const std::string& k) {
+  const auto it = r.find(k);
+  return it == r.end() || it->second.empty() ? 0.0 : std::stod(it->second);
+}
+
+std::string fmt(double x, int digits = 4) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+std::string display(const std::string& m) {
+  if (m == "experience-filter") return "Experience Filter";
+  if (m == "experience-filter-fitted") return "Experience Filter (fitted ℓ)";
+  if (m == "entire-dataset") return "Entire dataset";
+  if (m == "nearest-neighbour") return "Nearest neighbour";
+  if (m == "explicit-training") return "Explicit training";
+  return m;
+}
+
+Rgba method_colour(const std::string& m) {
+  if (m == "experience-filter") return {31, 119, 180, 255};
+  if (m == "experience-filter-fitted") return {23, 190, 207, 255};
+  if (m == "entire-dataset") return {214, 39, 40, 255};
+  if (m == "nearest-neighbour") return {44, 160, 44, 255};
+  return {127, 127, 127, 255};
+}
+
+const char* const kMetrics[][2] = {
+    {"collision_risk", "collision risk"}, {"discomfort", "discomfort"}, {"time_taken", "time taken"}};
+
+}  // namespace
+
+std::vector<fs::path> write_report(const ReportOptions& o) {
+  const auto rows = read_table(o.results / "table1.csv");
+  const auto summary_text = slurp(o.results / "summary.json");
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(summary_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error((o.results / "summary.json").string() + ": malformed JSON: " + e.what());
+  }
+  std::vector<std::string> holdouts;
+  for (const auto& r : rows)
+    if (std::find(holdouts.begin(), holdouts.end(), r.at("holdout")) == holdouts.end())
+      holdouts.push_back(r.at("holdout"));
+  // The section the charts and pictures describe: the pooled one when there are many.
+  const std::string main_holdout =
+      std::find(holdouts.begin(), holdouts.end(), "all") != holdouts.end() ? "all" : holdouts.front();
+  const std::string sample_env = main_holdout == "all" ? holdouts.front() : main_holdout;
+  int max_effort = 0;
+  for (const auto& r : rows) max_effort = std::max(max_effort, static_cast<int>(num(r, "effort")));
+
+  const fs::path files_dir = o.html.parent_path() / (o.html.stem().string() + "_files");
+  fs::create_directories(files_dir);
+  std::vector<fs::path> written;
+  const std::string rel = files_dir.filename().string() + "/";
+
+  std::string h;
+  h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>efsim: Table I report</title>\n"
+       "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+       "table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 7px;"
+       "text-align:right}th{background:#eee}td.l{text-align:left}.holds{background:#d4f4d4}"
+       ".does-not-hold{background:#f8d0d0}.undecided{background:#f4f0c8}figure{display:inline-block;margin:0.5em}"
+       "figcaption{font-size:13px;text-align:center}img{max-width:100%}</style></head><body>\n";
+  h += "<h1>efsim: the Experience Filter experiment (paper Table I)</h1>\n";
+  if (fs::exists(o.results / "run.json")) {
+    const auto run = nlohmann::json::parse(slurp(o.results / "run.json"), nullptr, false);
+    if (!run.is_discarded())
+      h += "<p>efsim " + esc(run.value("efsim_version", "")) + ", config <code>" + esc(run.value("config", "")) +
+           "</code>, " + fmt(run.value("wall_seconds", 0.0), 1) + " s wall.</p>\n";
+  }
+  h += "<p>Normalized metrics (each divided by its largest value over the holdout's evaluation trials), "
+       "mean ± std; lower is better. The paper's CARLA numbers are beside ours.</p>\n";
+
+  for (const auto& hold : holdouts) {
+    h += "<h2>Held-out environment: " + esc(hold) + "</h2>\n<table><tr><th>method</th><th>E</th>";
+    for (const auto& m : kMetrics) h += std::string("<th>") + m[1] + "</th>";
+    for (const auto& m : kMetrics) h += std::string("<th>paper: ") + m[1] + "</th>";
+    h += "<th>goal</th><th>collided</th><th>deadlock</th><th>timeout</th></tr>\n";
+    for (const auto& r : rows) {
+      if (r.at("holdout") != hold) continue;
+      h += "<tr><td class=\"l\">" + esc(display(r.at("method"))) + "</td><td>" +
+           (r.at("effort") == "0" ? std::string("−") : esc(r.at("effort"))) + "</td>";
+      for (const auto& m : kMetrics)
+        h += "<td>" + fmt(num(r, std::string(m[0]) + "_mean")) + " ± " + fmt(num(r, std::string(m[0]) + "_std")) + "</td>";
+      for (const auto& m : kMetrics) {
+        const auto it = r.find(std::string("paper_") + m[0] + "_mean");
+        h += "<td>" + (it != r.end() && !it->second.empty()
+                           ? it->second + " ± " + r.at(std::string("paper_") + m[0] + "_std")
+                           : std::string()) + "</td>";
+      }
+      for (const char* k : {"goals", "collisions", "deadlocks", "timeouts"})
+        h += "<td>" + (r.count(k) ? esc(r.at(k)) : std::string()) + (std::string(k) == "goals" ? "/" + esc(r.at("n")) : "") + "</td>";
+      h += "</tr>\n";
+    }
+    h += "</table>\n";
+  }
+
+  h += "<h2>The paper's claims on our data</h2>\n<table><tr><th>claim</th><th>metric</th><th>mean difference</th>"
+       "<th>interval</th><th>pairs</th><th>verdict</th></tr>\n";
+  for (const auto& c : summary.value("claims", nlohmann::json::array())) {
+    if (!c.contains("metrics")) continue;
+    for (const auto& m : kMetrics) {
+      if (!c["metrics"].contains(m[0])) continue;
+      const auto& j = c["metrics"][m[0]];
+      if (!j.contains("ci")) continue;
+      const std::string v = j.value("verdict", "");
+      std::string cls = v;
+      std::replace(cls.begin(), cls.end(), ' ', '-');
+      h += "<tr><td class=\"l\">" + esc(c.value("title", c.value("statement", ""))) + "</td><td class=\"l\">" + m[1] +
+           "</td><td>" + fmt(j["mean_difference"].get<double>()) + "</td><td>[" + fmt(j["ci"][0].get<double>()) +
+           ", " + fmt(j["ci"][1].get<double>()) + "]</td><td>" + std::to_string(j.value("pairs", 0)) +
+           "</td><td class=\"" + cls + "\">" + esc(v) + "</td></tr>\n";
+    }
+  }
+  h += "</table>\n";
+
+  // Charts: each metric against training effort, one line per method.
+  h += "<h2>Metrics against training effort (" + esc(main_holdout) + ")</h2>\n";
+  for (const auto& m : kMetrics) {
+    LineChart chart;
+    chart.title = std::string(m[1]) + " (normalized) vs training effort";
+    chart.x_label = "training effort E";
+    chart.y_label = m[1];
+    std::map<std::string, Series> by_method;
+    double explicit_mean = -1, explicit_std = 0;
+    for (const auto& r : rows) {
+      if (r.at("holdout") != main_holdout) continue;
+      const std::string method = r.at("method");
+      if (method == "explicit-training") {
+        explicit_mean = num(r, std::string(m[0]) + "_mean");
+        explicit_std = num(r, std::string(m[0]) + "_std");
+        continue;
+      }
+      auto& s = by_method[method];
+      s.name = display(method);
+      s.colour = method_colour(method);
+      s.markers = true;
+      s.x.push_back(num(r, "effort"));
+      s.y.push_back(num(r, std::string(m[0]) + "_mean"));
+      s.y_err.push_back(num(r, std::string(m[0]) + "_std"));
+    }
+    double lo = 1e9, hi = -1e9;
+    for (auto& [name, s] : by_method) {
+      for (double x : s.x) lo = std::min(lo, x), hi = std::max(hi, x);
+      chart.series.push_back(s);
+    }
+    if (explicit_mean >= 0 && lo <= hi) {
+      Series e;
+      e.name = "Explicit training";
+      e.colour = method_colour("explicit-training");
+      e.x = {lo, hi};
+      e.y = {explicit_mean, explicit_mean};
+      e.y_err = {explicit_std, explicit_std};
+      chart.series.push_back(e);
+    }
+    h += line_chart_svg(chart) + "\n";
+  }
+
+  // Policy maps of the prior, the Experience Filter at the largest effort and
+  // the explicitly trained model (paper Fig. 4).
+  struct MapSource {
+    std::string caption;
+    fs::path model;  // empty: the prior
+  };
+  std::vector<MapSource> maps{{"prior model", {}}};
+  const fs::path ef = o.results / "models" / sample_env / ("experience-filter-E" + std::to_string(max_effort) + ".json");
+  if (fs::exists(ef)) maps.push_back({"Experience Filter, E = " + std::to_string(max_effort) + " (" + sample_env + ")", ef});
+  const fs::path ex = o.results / "models" / sample_env / "explicit-training.json";
+  if (fs::exists(ex)) maps.push_back({"Explicit training (" + sample_env + ")", ex});
+  h += "<h2>Policy maps: ego at the stop sign, line of sight no, rival normal</h2>\n";
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    const planner::Pomdp pomdp =
+        maps[i].model.empty() ? planner::make_stop_uncontrolled() : planner::load_model_pomdp(maps[i].model.string());
+    PolicyMapOptions po;
+    po.title = maps[i].caption;
+    po.resolution = 90;
+    const auto map = compute_policy_map(planner::solve_qmdp(pomdp), po);
+    const std::string name = "policy_map_" + std::to_string(i) + ".png";
+    write_png(files_dir / name, draw_policy_map(map, po));
+    written.push_back(files_dir / name);
+    h += "<figure><img src=\"" + esc(rel + name) + "\" alt=\"policy map\"><figcaption>" + esc(maps[i].caption) +
+         "</figcaption></figure>\n";
+  }
+
+  // Snapshots of one evaluation episode per method, at the largest effort.
+  if (o.snapshots) {
+    h += "<h2>A sample episode per method (" + esc(sample_env) + ", seed " + std::to_string(o.snapshot_seed) + ")</h2>\n";
+    for (const std::string method : {"experience-filter", "entire-dataset", "nearest-neighbour", "explicit-training"}) {
+      const fs::path model = o.results / "models" / sample_env /
+                             (method == "explicit-training" ? method + ".json"
+                                                            : method + "-E" + std::to_string(max_effort) + ".json");
+      if (!fs::exists(model)) continue;
+      const auto frames = o.snapshots(sample_env, o.snapshot_seed, model);
+      if (frames.empty()) continue;
+      std::vector<Image> images;
+      std::vector<std::string> captions;
+      for (const auto& [caption, image] : frames) {
+        captions.push_back(caption);
+        images.push_back(image);
+      }
+      ContactSheetOptions cs;
+      cs.columns = static_cast<int>(std::min<std::size_t>(images.size(), 3));
+      cs.thumb_width = 360;
+      const std::string name = "episode_" + method + ".png";
+      write_png(files_dir / name, contact_sheet(images, captions, cs));
+      written.push_back(files_dir / name);
+      h += "<h3>" + esc(display(method)) + "</h3><img src=\"" + esc(rel + name) + "\" alt=\"episode snapshots\">\n";
+    }
+  }
+  h += "</body></html>\n";
+  write_text_file(o.html, h);
+  written.insert(written.begin(), o.html);
+  return written;
+}
+
+}  // namespace efsim::render

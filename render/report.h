@@ -1,0 +1,33 @@
+// The experiment's HTML report: one offline page with the results table and
+// verdicts, charts of each metric against training effort per method (error
+// bars = std), policy maps of the prior, Experience Filter and explicitly
+// trained models, and snapshots of a sample episode per method. Reads only
+// the files `efsim experiment` writes; pictures go in a folder beside the page.
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "render/image.h"
+
+namespace efsim::render {
+
+// Renders snapshot frames of one evaluation episode (holdout env, seed, model
+// file) for the report; supplied by the caller so render/ needs no world
+// loader. Returns (caption, image) pairs; may return none.
+using EpisodeSnapshots = std::function<std::vector<std::pair<std::string, Image>>(
+    const std::string& env, std::uint64_t seed, const std::filesystem::path& model_file)>;
+
+struct ReportOptions {
+  std::filesystem::path results;  // the experiment's output folder
+  std::filesystem::path html;     // the page; pictures go in <stem>_files/ beside it
+  EpisodeSnapshots snapshots;     // optional
+  std::uint64_t snapshot_seed = 0;
+};
+
+// Throws std::runtime_error naming the file when an input is missing or
+// malformed. Returns every file written (the page first).
+std::vector<std::filesystem::path> write_report(const ReportOptions& options);
+
+}  // namespace efsim::render

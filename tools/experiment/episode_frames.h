@@ -1,0 +1,44 @@
+// Rendered frames of an episode while it runs: a StepObserver that renders
+// the first step at or after each requested time (or every DT seconds) with
+// the scene renderer, including each decision component's badge. Used by
+// `efsim render` and by the report's sample-episode snapshots.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "agents/episode.h"
+#include "render/image.h"
+#include "render/scene_renderer.h"
+
+namespace efsim::experiment {
+
+class FrameCapture : public agents::StepObserver {
+ public:
+  // `out` empty: keep frames in memory only; else also write OUT/tNNN.NN.png.
+  FrameCapture(std::vector<double> times, double every, render::FrameOptions options,
+               std::filesystem::path out = {});
+  void on_step(const agents::StepView& v) override;
+
+  const std::vector<render::Image>& frames() const { return frames_; }
+  const std::vector<std::string>& captions() const { return captions_; }
+  const std::vector<std::filesystem::path>& written() const { return written_; }
+  std::vector<double> missed() const;  // requested times the episode did not reach
+
+ private:
+  bool want(double t);
+  std::vector<double> times_;
+  std::size_t next_ = 0;
+  double every_ = 0, next_every_ = 0;
+  render::FrameOptions options_;
+  std::filesystem::path out_;
+  render::SceneRenderer renderer_;
+  std::vector<render::Image> frames_;
+  std::vector<std::string> captions_;
+  std::vector<std::filesystem::path> written_;
+};
+
+// "t006.30.png": frames sort by time.
+std::string frame_file_name(double t);
+
+}  // namespace efsim::experiment
