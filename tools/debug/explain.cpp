@@ -92,22 +92,24 @@ std::string changes(const TraceStep& prev, const TraceStep& cur) {
     for (const auto& m : d.marginals) {
       const auto* pm = find_marginal(*p, m.factor);
       if (!pm) continue;
-      // The value that moved most (ties -> the lower value index).
-      double best_shift = 0, before = 0, after = 0;
-      std::string value;
-      for (const auto& [v, pv] : m.values) {
-        for (const auto& [v0, p0] : pm->values) {
-          if (v0 != v) continue;
-          if (std::abs(pv - p0) > std::abs(best_shift)) {
-            best_shift = pv - p0;
-            before = p0;
-            after = pv;
-            value = v;
-          }
-        }
+      // Name the value that gained most (for two values, the one the
+      // belief moved towards); else the one that lost most.
+      double gain = 0, loss = 0;
+      std::size_t gv = 0, lv = 0;
+      std::vector<double> before(m.values.size(), 0.0);
+      for (std::size_t k = 0; k < m.values.size(); ++k) {
+        for (const auto& [v0, p0] : pm->values)
+          if (v0 == m.values[k].first) before[k] = p0;
+        const double dlt = m.values[k].second - before[k];
+        if (dlt > gain) gain = dlt, gv = k;
+        if (dlt < loss) loss = dlt, lv = k;
       }
+      const std::size_t pick = gain > kBeliefShiftThreshold ? gv : lv;
+      const double best_shift = gain > kBeliefShiftThreshold ? gain : loss;
+      const std::string& value = m.values[pick].first;
+      const double after = m.values[pick].second;
       if (std::abs(best_shift) > kBeliefShiftThreshold)
-        parts.push_back(format("rival %d %s=%s %.2f -> %.2f", d.rival, m.factor.c_str(), value.c_str(), before, after));
+        parts.push_back(format("rival %d %s=%s %.2f -> %.2f", d.rival, m.factor.c_str(), value.c_str(), before[pick], after));
     }
   }
   if (parts.empty()) return "no change";
@@ -133,7 +135,7 @@ std::string explain_at(const std::vector<TraceStep>& steps, double t) {
   if (t < steps.front().t || t > steps.back().t)
     out += format("note: t = %.2f s is outside the episode (%.2f .. %.2f s); showing the nearest step\n", t,
                   steps.front().t, steps.back().t);
-  out += format("t = %.2f s (step %d): the ego applied %s; %s, speed %.2f m/s, visibility %.2f\n", s.t, s.step,
+  out += format("t = %.2f s (step %d): the ego applied %s (ego_pos %s, speed %.2f m/s after the step, visibility %.2f)\n", s.t, s.step,
                 name(s.applied), s.position.c_str(), s.speed, s.visibility);
 
   const DcTrace* focus = nullptr;
