@@ -54,6 +54,16 @@ planner::Action Ego::apply(planner::Action wanted, double dt) {
       case planner::Action::edge: a = speed_control(settings_.creep_speed_kmh / 3.6); break;
       case planner::Action::go: a = speed_control(settings_.go_speed_kmh / 3.6); break;
     }
+    if (wanted != planner::Action::stop && leader_.present) {
+      BehaviorPreset follow;
+      follow.headway_s = settings_.follow_headway_s;
+      follow.min_gap_m = settings_.follow_min_gap_m;
+      follow.accel_mps2 = settings_.max_accel_mps2;
+      follow.comfortable_braking_mps2 = settings_.follow_braking_mps2;
+      follow.max_braking_mps2 = settings_.max_braking_mps2;
+      const double target = (wanted == planner::Action::go ? settings_.go_speed_kmh : settings_.creep_speed_kmh) / 3.6;
+      a = std::min(a, idm_acceleration(follow, state_.speed, target, leader_));
+    }
   }
   const double lookahead = settings_.lookahead_base_m + settings_.lookahead_gain_s * state_.speed;
   const double steer = sim::pure_pursuit_steer(state_, *route_, lookahead, params_);

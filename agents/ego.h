@@ -5,6 +5,7 @@
 // line, come to a full stop with the front bumper at the line, and stand
 // still for stop_hold_s (planner::stop_sign_released).
 #pragma once
+#include "agents/driver_model.h"
 #include "agents/scenario.h"
 #include "planner/stop_uncontrolled.h"
 #include "sim/kinematic_bicycle.h"
@@ -23,6 +24,9 @@ class Ego {
   // go while driving to the line and stop once stopped at it (documented in
   // worlds/README.md).
   planner::Action apply(planner::Action wanted, double dt);
+  // The nearest rival ahead on the route going the same way (car
+  // following, used after the release); call before apply().
+  void set_leader(const Leader& leader) { leader_ = leader; }
 
   const sim::BicycleState& state() const { return state_; }
   const sim::BicycleParams& params() const { return params_; }
@@ -54,6 +58,7 @@ class Ego {
   bool released_ = false;
   double release_time_ = -1;
   double t_ = 0;
+  Leader leader_;
 };
 
 }  // namespace efsim::agents

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "agents/ego.h"
@@ -65,6 +66,32 @@ double stop_line_s(const sim::Polyline& route, sim::Vec2 a, sim::Vec2 b) {
     if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return cum[i] + t * r.norm();
   }
   throw std::invalid_argument("ego route '" + std::string("route") + "' does not cross the stop line");
+}
+
+// The nearest rival ahead of the ego on its route, in its lane corridor and
+// heading the same way (car following; crossing rivals are not leaders).
+Leader leader_ahead(const Ego& ego, int ego_id, const Traffic& traffic, const Scenario& sc) {
+  Leader best;
+  const auto& route = ego.route();
+  const double cos_max = std::cos(sc.ego.follow_heading_deg * std::numbers::pi / 180.0);
+  const sim::Pose2 c = ego.center();
+  for (const auto& r : traffic.rivals()) {
+    // A rival already waiting for the ego is not a leader: no mutual lock.
+    bool waits = false;
+    for (const auto& [id, since] : r.noticed) waits = waits || id == ego_id;
+    if (waits) continue;
+    const sim::Vec2 d = r.box.pose.p - c.p;
+    if (d.norm() > sc.traffic.lookahead_m || d.dot(c.forward()) < 0) continue;
+    const double s = route.project(r.box.pose.p);
+    if (s <= ego.center_s()) continue;
+    const sim::Pose2 q = route.pose_at(s);
+    if (std::abs((r.box.pose.p - q.p).dot(q.left())) > 0.5 * (sc.ego.width_m + sc.traffic.rival_width_m)) continue;
+    const double cosd = std::cos(r.box.pose.yaw - q.yaw);
+    if (cosd < cos_max) continue;
+    const double gap = std::max(0.0, s - ego.center_s() - 0.5 * (sc.ego.length_m + r.box.length));
+    if (!best.present || gap < best.gap) best = {true, gap, r.speed * cosd};
+  }
+  return best;
 }
 
 }  // namespace
@@ -130,6 +157,7 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
       decision.planned = planner::Action::go;
       decision.reason = released ? planner::DecisionReason::no_dc : planner::DecisionReason::stop_sign_rule;
     }
+    ego.set_leader(leader_ahead(ego, ego_id, traffic, sc));
     const planner::Action applied = ego.apply(wanted, dt);
     const sim::OrientedBox ego_box = ego.footprint();
     world.set_pose(ego_id, ego_box.pose);

@@ -35,8 +35,8 @@ planner::Position position_label(double s, double at_from, const JunctionSpan& s
 
 planner::Aggressiveness aggressiveness_label(double speed_mps, const PerceptionSettings& p) {
   const double kmh = speed_mps * 3.6;
-  if (kmh <= p.cautious_max_kmh) return planner::Aggressiveness::cautious;
-  if (kmh >= p.aggressive_min_kmh) return planner::Aggressiveness::aggressive;
+  if (kmh <= p.cautious_max_kmh + 1e-9) return planner::Aggressiveness::cautious;
+  if (kmh >= p.aggressive_min_kmh - 1e-9) return planner::Aggressiveness::aggressive;
   return planner::Aggressiveness::normal;
 }
 

@@ -102,6 +102,12 @@ struct EgoSettings {
   double max_braking_mps2 = 8.0;     // stop = full braking
   double lookahead_base_m = 3.0;     // pure pursuit lookahead = base + gain * speed
   double lookahead_gain_s = 0.5;
+  // Car following after the stop (stop/edge/go never drive into a car ahead
+  // going the same way; crossing traffic is the planner's business):
+  double follow_headway_s = 1.5;
+  double follow_min_gap_m = 2.5;
+  double follow_braking_mps2 = 3.0;   // IDM comfortable deceleration
+  double follow_heading_deg = 35;     // a rival counts as "ahead, same way" within this heading difference
 };
 
 struct EpisodeSettings {

@@ -54,7 +54,7 @@ class Traffic {
   int pending() const { return pending_; }  // rivals waiting for a free entry
 
   // The first obstacle in `r`'s corridor ahead (nearest gap), or nothing;
-  // exposed for tests. `ignore` lists obstacle ids to skip.
+  // exposed for tests.
   Leader in_path(const Rival& r, const Obstacle& o) const;
 
  private:

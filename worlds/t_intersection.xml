@@ -96,7 +96,8 @@
        creep_speed_kmh="5" approach_braking_mps2="2.5" speed_gain="2" stopped_speed_mps="0.05" stop_line_window_m="1"
        length_m="4.5" width_m="1.8" height_m="1.5" wheelbase_m="2.7" max_steer_rad="0.6"
        max_steer_rate="1" max_accel_mps2="2.5" max_braking_mps2="8"
-       lookahead_base_m="3" lookahead_gain_s="0.5"/>
+       lookahead_base_m="3" lookahead_gain_s="0.5"
+       follow_headway_s="1.5" follow_min_gap_m="2.5" follow_braking_mps2="3" follow_heading_deg="35"/>
 
   <episode dt_s="0.05" max_time_s="30" deadlock_speed_mps="0.1" deadlock_time_s="10" goal_radius_m="4"/>
 

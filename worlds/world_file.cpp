@@ -322,6 +322,10 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       g.max_braking_mps2 = e.length("max_braking_mps2", g.max_braking_mps2);
       g.lookahead_base_m = e.length("lookahead_base_m", g.lookahead_base_m);
       g.lookahead_gain_s = e.nonneg("lookahead_gain_s", g.lookahead_gain_s);
+      g.follow_headway_s = e.nonneg("follow_headway_s", g.follow_headway_s);
+      g.follow_min_gap_m = e.nonneg("follow_min_gap_m", g.follow_min_gap_m);
+      g.follow_braking_mps2 = e.length("follow_braking_mps2", g.follow_braking_mps2);
+      g.follow_heading_deg = e.num("follow_heading_deg", g.follow_heading_deg, 0, 90);
       e.finish();
     } else if (n == "episode") {
       auto& p = sc.episode;

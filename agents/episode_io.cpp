@@ -1,0 +1,117 @@
+// Episode files (see episode_io.h).
+#include "agents/episode_io.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <system_error>
+
+namespace efsim::agents {
+namespace {
+
+std::uint64_t parse_u64(const std::string& s, const std::string& whole) {
+  std::uint64_t v = 0;
+  const auto* end = s.data() + s.size();
+  const auto [p, ec] = std::from_chars(s.data(), end, v);
+  if (s.empty() || ec != std::errc() || p != end) throw std::invalid_argument("bad seed range '" + whole + "'");
+  return v;
+}
+
+// Fixed formatting: the same number always gives the same bytes.
+std::string num(double v, int digits = 6) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  std::string s = buf;
+  if (s == "-0.000000") s = "0.000000";
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::uint64_t> parse_seed_range(const std::string& text) {
+  std::vector<std::uint64_t> out;
+  const auto dots = text.find("..");
+  if (dots != std::string::npos) {
+    const std::uint64_t a = parse_u64(text.substr(0, dots), text), b = parse_u64(text.substr(dots + 2), text);
+    if (b < a || b - a > 10'000'000) throw std::invalid_argument("bad seed range '" + text + "'");
+    for (std::uint64_t s = a; s <= b; ++s) out.push_back(s);
+    return out;
+  }
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = text.find(',', start);
+    out.push_back(parse_u64(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), text));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
+  auto tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path.string() + ": cannot write");
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(path.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string episode_json(const EpisodeResult& r, const std::string& world, const std::string& model,
+                         EgoPolicy policy) {
+  nlohmann::ordered_json j;
+  j["world"] = world;
+  j["env"] = r.env;
+  j["seed"] = r.seed;
+  j["model"] = model;
+  j["policy"] = ego_policy_name(policy);
+  j["outcome"] = outcome_name(r.outcome);
+  auto& m = j["metrics"];
+  const auto finite = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+  m["min_distance"] = finite(r.metrics.min_distance);
+  m["collision_risk"] = r.metrics.collision_risk;
+  m["discomfort"] = r.metrics.discomfort;
+  m["time_taken"] = r.metrics.time_taken;
+  m["total_time"] = r.metrics.total_time;
+  m["collisions"] = r.metrics.collisions;
+  return j.dump(2) + "\n";
+}
+
+std::string trace_csv(const EpisodeResult& r) {
+  std::string out = "t,x,y,yaw,speed,accel,ego_pos,action,visibility,num_dcs,nearest_rival_distance\n";
+  static const char* pos[] = {"before", "at", "inside", "after"};
+  for (const auto& row : r.trace) {
+    out += num(row.t, 2) + "," + num(row.x, 4) + "," + num(row.y, 4) + "," + num(row.yaw, 4) + "," +
+           num(row.speed, 4) + "," + num(row.accel, 4) + "," + pos[static_cast<int>(row.ego_pos)] + "," +
+           planner::action_name(row.action) + "," + num(row.visibility, 4) + "," + std::to_string(row.num_dcs) +
+           "," + num(row.nearest_rival_distance, 4) + "\n";
+  }
+  return out;
+}
+
+std::string metrics_csv_header() {
+  return "env,seed,outcome,min_distance,collision_risk,discomfort,time_taken,total_time,collisions\n";
+}
+
+std::string metrics_csv_row(const EpisodeResult& r) {
+  return r.env + "," + std::to_string(r.seed) + "," + outcome_name(r.outcome) + "," +
+         num(r.metrics.min_distance) + "," + num(r.metrics.collision_risk) + "," + num(r.metrics.discomfort) +
+         "," + num(r.metrics.time_taken, 2) + "," + num(r.metrics.total_time, 2) + "," +
+         std::to_string(r.metrics.collisions) + "\n";
+}
+
+std::string metrics_csv(std::span<const EpisodeResult> results) {
+  std::string out = metrics_csv_header();
+  for (const auto& r : results) out += metrics_csv_row(r);
+  return out;
+}
+
+}  // namespace efsim::agents
