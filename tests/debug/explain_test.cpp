@@ -67,15 +67,25 @@ TEST_CASE("debug: follow one rival's DC as a table") {
   const std::string table = explain_rival(steps, 5, "hand.jsonl");
   CHECK(table ==
         "rival 5: a DC at 1 of 3 steps, t = 6.25 .. 6.25 s ('*': this DC decided)\n"
-        "      t seen  observation                rival_pos    blocking   los             stop      edge        go  "
+        "      t seen  observation                      rival_pos    blocking   los             stop      edge        go  "
         "wanted applied\n"
-        "   6.25  yes  at-yes                     at 0.75      yes 0.90   ?              10.50      4.00    -20.00  "
+        "   6.25  yes  at-yes                           at 0.75      yes 0.90   ?              10.50      4.00    -20.00  "
         "stop   stop *\n");
   const std::string t3 = explain_rival(steps, 3, "hand.jsonl");
-  CHECK(t3.find("   6.20  yes  before-no                  before 0.70  no 0.90") != std::string::npos);
+  CHECK(t3.find("   6.20  yes  before-no                        before 0.70  no 0.90") != std::string::npos);
   CHECK(t3.find("go     stop\n") != std::string::npos);  // rival 3 wanted go while rival 5 stopped the ego
   CHECK_THROWS_WITH_AS(explain_rival(steps, 42, "hand.jsonl"),
                        "rival 42: no DC in hand.jsonl (rivals with a DC: 3, 5)", std::runtime_error);
+}
+
+TEST_CASE("debug: explain a step where nothing changed says since when") {
+  auto steps = parse_trace(kTrace, "hand.jsonl");
+  steps.push_back(steps.back());
+  steps.back().t = 6.35;
+  steps.back().step = 127;
+  steps.back().dropped.clear();
+  const std::string text = explain_at(steps, 6.35);
+  CHECK(text.substr(text.find("since")) == "since t = 6.30 s: no change (go since t = 6.30 s)\n");
 }
 
 TEST_CASE("debug: nearest step, ties to the earlier") {

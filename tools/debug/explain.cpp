@@ -170,8 +170,15 @@ std::string explain_at(const std::vector<TraceStep>& steps, double t) {
   out += "other DCs: " + (others.empty() ? std::string("none") : others) + "\n";
   if (i == 0)
     out += "since: first step of the episode\n";
-  else
-    out += format("since t = %.2f s: ", steps[i - 1].t) + changes(steps[i - 1], s) + "\n";
+  else {
+    std::string c = changes(steps[i - 1], s);
+    if (c == "no change") {
+      std::size_t first = i;  // the start of this run of the same applied action
+      while (first > 0 && steps[first - 1].applied == s.applied) --first;
+      c += format(" (%s since t = %.2f s)", name(s.applied), steps[first].t);
+    }
+    out += format("since t = %.2f s: ", steps[i - 1].t) + c + "\n";
+  }
   return out;
 }
 
@@ -193,7 +200,7 @@ std::string explain_rival(const std::vector<TraceStep>& steps, int rival, const 
   }
   std::string out = format("rival %d: a DC at %zu of %zu steps, t = %.2f .. %.2f s ('*': this DC decided)\n", rival,
                            rows.size(), steps.size(), steps[rows.front()].t, steps[rows.back()].t);
-  out += format("%7s %4s  %-26s %-12s %-10s %-10s %9s %9s %9s  %-6s %s\n", "t", "seen", "observation", "rival_pos",
+  out += format("%7s %4s  %-32s %-12s %-10s %-10s %9s %9s %9s  %-6s %s\n", "t", "seen", "observation", "rival_pos",
                 "blocking", "los", "stop", "edge", "go", "wanted", "applied");
   auto lead = [](const DcTrace& d, const char* factor) {
     const auto* m = find_marginal(d, factor);
@@ -205,7 +212,7 @@ std::string explain_rival(const std::vector<TraceStep>& steps, int rival, const 
     const TraceStep& s = steps[i];
     const DcTrace& d = *find_dc(s, rival);
     const bool decided = s.decided_by.reason == DecisionReason::decision_component && s.decided_by.rival == rival;
-    out += format("%7.2f %4s  %-26s %-12s %-10s %-10s %9.2f %9.2f %9.2f  %-6s %s%s\n", s.t, d.perceived ? "yes" : "no",
+    out += format("%7.2f %4s  %-32s %-12s %-10s %-10s %9.2f %9.2f %9.2f  %-6s %s%s\n", s.t, d.perceived ? "yes" : "no",
                   observation_short(d).c_str(), lead(d, "rival_pos").c_str(), lead(d, "rival_blocking").c_str(),
                   lead(d, "clr_line_of_sight").c_str(), d.values[0], d.values[1], d.values[2], name(d.wanted),
                   name(s.applied), decided ? " *" : "");

@@ -59,8 +59,8 @@ void register_debug_commands(CLI::App& app) {
     auto* c = app.add_subcommand(
         "explain", "Explain a trace: why the ego did what it did at a time (--t), or one rival's DC over time (--rival)");
     c->add_option("--trace", args->trace, "Trace file written by 'efsim trace'")->required();
-    auto* t = c->add_option("--t", args->t, "Time in seconds; the nearest planner step is explained");
-    auto* r = c->add_option("--rival", args->rival, "Rival id: follow its decision component step by step");
+    auto* t = c->add_option("--t", args->t, "Time in seconds: explain the nearest planner step (give --t or --rival)");
+    auto* r = c->add_option("--rival", args->rival, "Rival id: follow its decision component step by step (give --t or --rival)");
     t->excludes(r);
     r->excludes(t);
     c->callback([args, t, r] {
