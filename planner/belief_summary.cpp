@@ -39,10 +39,15 @@ std::vector<FactorMarginal> marginals(const FactoredSpace& space, std::span<cons
   std::vector<FactorMarginal> out(space.num_factors());
   std::vector<std::vector<double>> sums(space.num_factors());
   for (std::size_t k = 0; k < space.num_factors(); ++k) sums[k].assign(space.factor(k).values.size(), 0.0);
+  // Walk the states in index order with a mixed-radix counter (first factor
+  // fastest), so no tuple is allocated per state.
+  std::vector<std::size_t> digit(space.num_factors(), 0);
   for (std::size_t s = 0; s < belief.size(); ++s) {
-    if (belief[s] == 0) continue;
-    const auto t = space.tuple(s);
-    for (std::size_t k = 0; k < t.size(); ++k) sums[k][static_cast<std::size_t>(t[k])] += belief[s];
+    for (std::size_t k = 0; k < digit.size(); ++k) sums[k][digit[k]] += belief[s];
+    for (std::size_t k = 0; k < digit.size(); ++k) {
+      if (++digit[k] < sums[k].size()) break;
+      digit[k] = 0;
+    }
   }
   for (std::size_t k = 0; k < space.num_factors(); ++k) {
     const Factor& f = space.factor(k);
