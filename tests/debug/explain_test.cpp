@@ -57,7 +57,7 @@ TEST_CASE("debug: explain no DC -> go") {
   const auto steps = parse_trace(kTrace, "hand.jsonl");
   CHECK(explain_at(steps, 6.3) ==
         "t = 6.30 s (step 126): the ego applied go (ego_pos at, speed 1.20 m/s after the step, visibility 0.60)\n"
-        "decided by: no DC -> go (no rival perceived or remembered)\n"
+        "decided by: no DC -> go (no rival perceived or remembered, or the always-go policy)\n"
         "other DCs: none\n"
         "since t = 6.25 s: applied stop -> go; dropped DC 3; dropped DC 5\n");
 }

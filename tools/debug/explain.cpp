@@ -156,7 +156,7 @@ std::string explain_at(const std::vector<TraceStep>& steps, double t) {
       break;
     }
     case DecisionReason::no_dc:
-      out += "decided by: no DC -> go (no rival perceived or remembered)\n";
+      out += "decided by: no DC -> go (no rival perceived or remembered, or the always-go policy)\n";
       break;
   }
   if (focus) describe_dc(out, *focus, s.decided_by.reason == DecisionReason::decision_component ? "" : " (planned)");
