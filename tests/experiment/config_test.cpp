@@ -74,6 +74,16 @@ TEST_CASE("bad configs name file, line and field") {
   CHECK(load_error("<config/>") == "c.xml:1: the root element must be <experiment>");
 }
 
+TEST_CASE("holdout all means every training environment, whatever the element order") {
+  TempDir dir;
+  write_text(dir / "c.xml",
+             "<experiment><world file='w.xml'/><evaluation holdout='all'/>"
+             "<training environments='no-low-normal,yes-high-aggressive'/></experiment>");
+  const auto c = load_experiment_config(dir / "c.xml");
+  REQUIRE(c.holdouts.size() == 2);
+  CHECK(efsim::planner::environment_name(c.holdouts[1]) == "yes-high-aggressive");
+}
+
 TEST_CASE("seed lists") {
   CHECK(parse_seed_list("0..3") == std::vector<std::uint64_t>{0, 1, 2, 3});
   CHECK(parse_seed_list("7, 2,9") == std::vector<std::uint64_t>{7, 2, 9});

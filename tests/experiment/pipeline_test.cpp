@@ -2,6 +2,7 @@
 // simulator): stages, cache reuse, byte-identical reruns, output columns.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -142,4 +143,26 @@ TEST_CASE("the claims compare paired seeds: a method that is always better holds
   CHECK(risk["pairs"] == 20);
   CHECK(risk["mean_difference"].get<double>() == doctest::Approx(-0.1));
   CHECK(summary["claims"][0]["metrics"]["discomfort"]["verdict"] == "undecided");
+}
+
+TEST_CASE("every training environment held out in turn, pooled in an 'all' section") {
+  TempDir dir;
+  auto c = tiny_config();
+  c.holdouts = c.training_envs;
+  c.efforts = {1, 2};
+  c.kernel = KernelChoice::fitted;
+  RunOptions o;
+  o.out = dir.path;
+  const auto r = run_experiment(c, fake_episode, "world", o);
+  // 4 holdouts × ((EF, EF fitted, entire, NN) × 2 efforts + explicit) × 5 trials.
+  CHECK(r.trials.size() == 4 * 9 * 5);
+  const std::string md = read_file(dir / "table1.md");
+  CHECK(md.find("## Held-out environment: all (pooled over every holdout)") != std::string::npos);
+  CHECK(md.find("## Held-out environment: yes-low-normal") != std::string::npos);
+  const std::string fits = read_file(dir / "kernel_fits.csv");
+  CHECK(first_line(fits) == "holdout,effort,lengthscales,log_likelihood,skipped_entries");
+  CHECK(std::count(fits.begin(), fits.end(), '\n') == 1 + 4 * 2);
+  const auto summary = nlohmann::json::parse(read_file(dir / "summary.json"));
+  CHECK(summary["claims"].back()["id"] == "fitted-vs-fixed-lengthscale");
+  CHECK(summary["holdouts"].size() == 4);
 }

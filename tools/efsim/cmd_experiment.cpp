@@ -66,7 +66,7 @@ void run(const Opts& o) {
   const std::string config_path = o.config.empty() ? default_config() : o.config;
   ExperimentConfig config = load_experiment_config(config_path);
   if (!o.holdout.empty()) {
-    if (o.holdout == "all") config.holdouts = planner::all_environments();
+    if (o.holdout == "all") config.holdouts = config.training_envs;
     else config.holdouts = {planner::parse_environment(o.holdout)};
   }
   if (o.trials > 0) config.trials = o.trials;
@@ -173,7 +173,8 @@ void register_experiment_commands(CLI::App& app) {
   cmd->add_option("--out", o->out, "Results folder")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Parallel episodes; 0 = every core")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--holdout", o->holdout,
-                  "Override the held-out environment: VIS-DENSITY-BEHAVIOR, or 'all' for every one of the 18 in turn");
+                  "Override the held-out environment: VIS-DENSITY-BEHAVIOR, or 'all' for every training\n"
+                  "environment in turn (the 18 by default), each against the other training environments");
   cmd->add_option("--trials", o->trials, "Override the trials per cell (seeds first_seed..first_seed+N-1)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--kernel", o->kernel,

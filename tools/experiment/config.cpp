@@ -152,7 +152,7 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
   c.training_envs = planner::all_environments();
   c.training_seeds = range(0, 100);
   c.holdouts = {planner::parse_environment("no-low-normal")};
-  bool have_world = false;
+  bool have_world = false, holdout_all = false;
   std::set<std::string> seen;
   for (auto* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string name = e->Name();
@@ -173,7 +173,10 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
       c.prior_count = el.number("prior_count", c.prior_count, 0, 1e12);
     } else if (name == "evaluation") {
       Element el(e, file, {"holdout", "efforts", "trials", "first_seed"});
-      c.holdouts = el.envs("holdout", c.holdouts);
+      // "all": every training environment in turn (resolved below, as
+      // <training> may come later in the file).
+      holdout_all = el.text("holdout", "") == "all";
+      if (!holdout_all) c.holdouts = el.envs("holdout", c.holdouts);
       if (const char* v = el.raw("efforts")) {
         c.efforts.clear();
         for (const auto& part : split(v, ',')) {
@@ -212,6 +215,7 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
                                name + ">");
     }
   }
+  if (holdout_all) c.holdouts = c.training_envs;
   if (!have_world)
     throw std::runtime_error(file + ":" + std::to_string(root->GetLineNum()) +
                              ": <experiment> needs a <world file=\"...\"/>");

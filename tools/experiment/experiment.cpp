@@ -215,6 +215,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
       std::string key;
     };
     std::vector<Job> jobs_list;
+    std::string fits_csv = "holdout,effort,lengthscales,log_likelihood,skipped_entries\n";
     for (const auto& h : config.holdouts) {
       const std::string hname = planner::environment_name(h);
       std::vector<Environment> candidates;
@@ -233,6 +234,10 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
           planner::KernelFitOptions fo;
           fo.per_axis = config.per_axis_fit;
           const auto fit = planner::fit_lengthscale(sources, fo);
+          std::string ls;
+          for (double l : fit.lengthscales) ls += (ls.empty() ? "" : " ") + format_double(l);
+          fits_csv += hname + "," + std::to_string(e) + "," + ls + "," + format_double(fit.log_likelihood) + "," +
+                      std::to_string(fit.skipped_entries) + "\n";
           planner::FilterOptions fitted = ef;
           fitted.lengthscales = fit.lengthscales;
           cells.push_back({kExperienceFilterFitted, e, planner::experience_filter(sources, hname, fitted).model});
@@ -264,6 +269,10 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
                                              seeds_text(trial_seeds) + "\n" + text);
         jobs_list.push_back({hname, std::move(cell), cell_name + "-" + key});
       }
+    }
+    if (config.kernel == KernelChoice::fitted) {
+      write_file_atomic(options.out / "kernel_fits.csv", fits_csv);
+      result.files.push_back(options.out / "kernel_fits.csv");
     }
     std::size_t to_run = 0;
     for (const auto& j : jobs_list)
