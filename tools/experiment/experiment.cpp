@@ -231,15 +231,22 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         ef.lengthscales = {config.lengthscale};
         cells.push_back({kExperienceFilter, e, planner::experience_filter(sources, hname, ef).model});
         if (config.kernel == KernelChoice::fitted) {
-          planner::KernelFitOptions fo;
-          fo.per_axis = config.per_axis_fit;
-          const auto fit = planner::fit_lengthscale(sources, fo);
-          std::string ls;
-          for (double l : fit.lengthscales) ls += (ls.empty() ? "" : " ") + format_double(l);
-          fits_csv += hname + "," + std::to_string(e) + "," + ls + "," + format_double(fit.log_likelihood) + "," +
-                      std::to_string(fit.skipped_entries) + "\n";
+          // Leave-one-out needs two environments; with one the filter is that
+          // environment's model whatever ℓ is, so the config's ℓ stands.
           planner::FilterOptions fitted = ef;
-          fitted.lengthscales = fit.lengthscales;
+          std::string ls = "not fitted (E < 2)", ll;
+          std::string skipped;
+          if (sources.size() >= 2) {
+            planner::KernelFitOptions fo;
+            fo.per_axis = config.per_axis_fit;
+            const auto fit = planner::fit_lengthscale(sources, fo);
+            fitted.lengthscales = fit.lengthscales;
+            ls.clear();
+            for (double l : fit.lengthscales) ls += (ls.empty() ? "" : " ") + format_double(l);
+            ll = format_double(fit.log_likelihood);
+            skipped = std::to_string(fit.skipped_entries);
+          }
+          fits_csv += hname + "," + std::to_string(e) + "," + ls + "," + ll + "," + skipped + "\n";
           cells.push_back({kExperienceFilterFitted, e, planner::experience_filter(sources, hname, fitted).model});
         }
         planner::FilterOptions entire;
