@@ -217,7 +217,7 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
         continue;
       }
       auto& s = by_method[method];
-      s.name = display(method);
+      s.name = method == "experience-filter-fitted" ? "EF (fitted ℓ)" : display(method);
       s.colour = method_colour(method);
       s.markers = true;
       s.x.push_back(num(r, "effort"));
@@ -225,10 +225,23 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
       s.y_err.push_back(num(r, std::string(m[0]) + "_std"));
     }
     double lo = 1e9, hi = -1e9;
-    for (auto& [name, s] : by_method) {
+    for (const auto& [name, s] : by_method)
       for (double x : s.x) lo = std::min(lo, x), hi = std::max(hi, x);
+    // Methods side by side around each effort, so their error bars do not
+    // hide each other.
+    const double dodge = by_method.size() > 1 ? 0.35 * (hi > lo ? (hi - lo) / 8.0 : 1.0) : 0.0;
+    double k = -0.5 * static_cast<double>(by_method.size() - 1);
+    for (auto& [name, s] : by_method) {
+      for (double& x : s.x) x += k * dodge;
+      k += 1;
       chart.series.push_back(s);
     }
+    if (lo <= hi) {
+      const double pad = hi > lo ? (hi - lo) / 8.0 : 1.0;
+      chart.x_min = lo - pad;
+      chart.x_max = hi + pad;
+    }
+    chart.y_min = 0;  // normalized metrics: show the scale from 0
     if (explicit_mean >= 0 && lo <= hi) {
       Series e;
       e.name = "Explicit training";
