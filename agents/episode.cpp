@@ -85,7 +85,10 @@ Leader leader_ahead(const Ego& ego, int ego_id, const Traffic& traffic, const Sc
     const double s = route.project(r.box.pose.p);
     if (s <= ego.center_s()) continue;
     const sim::Pose2 q = route.pose_at(s);
-    if (std::abs((r.box.pose.p - q.p).dot(q.left())) > 0.5 * (sc.ego.width_m + sc.traffic.rival_width_m)) continue;
+    const sim::Vec2 off = r.box.pose.p - q.p;
+    // A rival beyond the route's end projects onto the end point: it is not on the route.
+    if (std::abs(off.dot(q.forward())) > 0.5 * r.box.length) continue;
+    if (std::abs(off.dot(q.left())) > 0.5 * (sc.ego.width_m + sc.traffic.rival_width_m)) continue;
     const double cosd = std::cos(r.box.pose.yaw - q.yaw);
     if (cosd < cos_max) continue;
     const double gap = std::max(0.0, s - ego.center_s() - 0.5 * (sc.ego.length_m + r.box.length));
@@ -231,6 +234,7 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
       v.components = &modia.components();
       v.released = released;
       v.applied = applied;
+      v.traffic = &traffic;
       observer->on_step(v);
     }
     prev = applied;

@@ -10,6 +10,7 @@
 
 #include "agents/perception.h"
 #include "agents/scenario.h"
+#include "agents/traffic.h"
 #include "planner/history.h"
 #include "planner/modia.h"
 #include "planner/pomdp.h"
@@ -73,6 +74,7 @@ struct StepView {
   const std::map<int, planner::Modia::Component>* components = nullptr;  // beliefs after the update
   bool released = false;                     // stop-sign rule released before this step
   planner::Action applied = planner::Action::stop;  // what the ego actually did this step
+  const Traffic* traffic = nullptr;          // rivals after the step (routes, progress, what they react to)
 };
 
 struct StepObserver {

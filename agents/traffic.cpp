@@ -80,6 +80,8 @@ Leader Traffic::in_path(const Rival& r, const Obstacle& o) const {
   if (s_o <= r.s || s_o - r.s > look) return none;
   const sim::Pose2 q = path.pose_at(s_o);
   const sim::Vec2 t = q.forward(), n = q.left();
+  // Beyond the path's end the projection clamps to the end point: not in the path.
+  if (std::abs((o.box.pose.p - q.p).dot(t)) > 0.5 * o.box.length + 0.5 * o.box.width) return none;
   const double lateral = std::abs((o.box.pose.p - q.p).dot(n));
   if (lateral > 0.5 * route_width_[r.route] + half_extent(o.box, n)) return none;
   Leader l;
