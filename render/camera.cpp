@@ -86,19 +86,29 @@ Pixel Camera::project(Vec3 p) const {
   return px;
 }
 
-Camera topdown_camera(const sim::StaticScene& scene, int width, int height) {
+sim::Vec2 topdown_half_size(double half_extent, int width, int height) {
   check_size(width, height);
-  if (!(scene.extent > 0)) throw std::invalid_argument("camera: scene extent must be positive");
+  if (!(half_extent > 0) || !std::isfinite(half_extent))
+    throw std::invalid_argument("camera: top-down extent must be a positive number of metres");
   const double aspect = static_cast<double>(width) / height;
-  const double hw = aspect >= 1 ? scene.extent * aspect : scene.extent;
-  const double hh = aspect >= 1 ? scene.extent : scene.extent / aspect;
-  const sim::Vec2 c = scene.junction.pose.p;
+  return aspect >= 1 ? sim::Vec2{half_extent * aspect, half_extent}
+                     : sim::Vec2{half_extent, half_extent / aspect};
+}
+
+Camera topdown_camera(sim::Vec2 c, double half_extent, int width, int height) {
+  const sim::Vec2 h = topdown_half_size(half_extent, width, height);
   // Eye 200 m up looking straight down; everything between the ground and
   // 199 m lies inside the depth range.
   const Vec3 eye{c.x, c.y, 200};
   const Mat4 view = look_at(eye, {c.x, c.y, 0}, {0, 1, 0});
-  const Mat4 proj = ortho(-hw, hw, -hh, hh, 1, 400);
+  const Mat4 proj = ortho(-h.x, h.x, -h.y, h.y, 1, 400);
   return {mat_mul(proj, view), width, height};
+}
+
+Camera topdown_camera(const sim::StaticScene& scene, int width, int height) {
+  check_size(width, height);
+  if (!(scene.extent > 0)) throw std::invalid_argument("camera: scene extent must be positive");
+  return topdown_camera(scene.junction.pose.p, scene.extent, width, height);
 }
 
 Camera chase_camera(const sim::Pose2& ego, int width, int height, const ChaseOptions& o) {

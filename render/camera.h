@@ -35,10 +35,14 @@ struct Camera {
   Pixel project(sim::Vec2 ground) const { return project(Vec3{ground.x, ground.y, 0}); }
 };
 
-// Centred on the junction box, showing at least ±scene.extent metres on the
-// shorter image side (the longer side shows more, keeping square pixels).
-// North (+y) is up, east (+x) is right.
+// Centred on `centre`, showing ±half_extent metres on the shorter image side
+// (the longer side shows more, keeping square pixels). North (+y) is up, east
+// (+x) is right. Throws std::invalid_argument for a non-positive size/extent.
+Camera topdown_camera(sim::Vec2 centre, double half_extent, int width, int height);
+// Centred on the junction box, showing ±scene.extent metres on the shorter side.
 Camera topdown_camera(const sim::StaticScene& scene, int width, int height);
+// Half-sizes (metres) of the top-down view along x and y for that framing.
+sim::Vec2 topdown_half_size(double half_extent, int width, int height);
 
 struct ChaseOptions {
   double distance_behind = 14;  // metres behind the ego's reference point

@@ -22,6 +22,13 @@ inline constexpr Rgba rival_unknown{200, 120, 200, 255};  // behavior not given 
 inline constexpr Rgba parked_car{150, 150, 150, 255};
 inline constexpr Rgba building{150, 105, 75, 255};
 
+// Rings around bodies: the ego is ringed white inside black (and drawn over
+// everything); rivals the ego perceives this step are ringed white.
+inline constexpr Rgba ego_ring_inner{255, 255, 255, 255};
+inline constexpr Rgba ego_ring_outer{0, 0, 0, 255};
+inline constexpr Rgba perceived_ring{255, 255, 255, 255};
+inline constexpr Rgba leader_shadow{0, 0, 0, 255};  // under badge leader lines
+
 inline constexpr Rgba ray_clear{0, 230, 0, 255};
 inline constexpr Rgba ray_blocked{255, 0, 0, 255};
 inline constexpr Rgba route{0, 230, 230, 255};

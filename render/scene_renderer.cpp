@@ -56,6 +56,11 @@ namespace {
 constexpr double kRoadZ = 0.02, kMarkZ = 0.04, kJunctionZ = 0.05, kRouteZ = 0.06, kRayZ = 0.3;
 constexpr double kEdgeWidth = 0.15, kStopLineWidth = 0.5, kJunctionLineWidth = 0.3,
                  kRouteWidth = 0.35;
+// Rings (m beyond the footprint): perceived rivals white; the ego white inside black.
+constexpr double kPerceivedRing = 0.35, kEgoRingInner = 0.3, kEgoRingOuter = 0.6;
+// How close (m) to the frame edge the top-down view lets the ego come before
+// the frame shifts to keep it in view (leaves room for the legend rows).
+constexpr double kEgoFrameMargin = 7;
 
 Rgba shade(Rgba c, double k) {
   auto f = [k](std::uint8_t v) { return static_cast<std::uint8_t>(std::clamp(v * k, 0.0, 255.0)); };
@@ -98,6 +103,16 @@ struct Batch {
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) strip(pts[i], pts[i + 1], width, z, col);
     if (joints)
       for (std::size_t i = 1; i + 1 < pts.size(); ++i) disc(pts[i], width / 2, z, col);
+  }
+  // A flat plate `margin` metres larger than the footprint on every side, just
+  // under the roof at `height`: from above it reads as a ring round the body.
+  void ring(const sim::OrientedBox& b, double height, double margin, Rgba col) {
+    sim::OrientedBox r = b;
+    r.length += 2 * margin;
+    r.width += 2 * margin;
+    const auto c = r.corners();
+    quad({c[0].x, c[0].y, height}, {c[1].x, c[1].y, height}, {c[2].x, c[2].y, height},
+         {c[3].x, c[3].y, height}, col);
   }
   // An extruded footprint: exact colour on top, sides shaded by a fixed sun
   // direction so the chase view reads as 3D.
@@ -158,13 +173,32 @@ void lane_edges(Batch& tri, const sim::LaneSnapshot& lane, const sim::OrientedBo
 
 SceneRenderer::SceneRenderer(int width, int height) : ctx_(width, height) {}
 
-Camera SceneRenderer::camera(const sim::StaticScene& scene, const sim::Snapshot& snap,
-                             const FrameOptions& o) {
-  if (o.view == View::topdown) return topdown_camera(scene, o.width, o.height);
+namespace {
+const sim::BodySnapshot* find_ego(const sim::Snapshot& snap) {
   const auto ego = std::find_if(snap.vehicles.begin(), snap.vehicles.end(),
                                 [](const auto& v) { return v.role == sim::BodyRole::ego; });
-  if (ego == snap.vehicles.end())
-    throw std::invalid_argument("chase view: the snapshot has no ego vehicle");
+  return ego == snap.vehicles.end() ? nullptr : &*ego;
+}
+}  // namespace
+
+Camera SceneRenderer::camera(const sim::StaticScene& scene, const sim::Snapshot& snap,
+                             const FrameOptions& o) {
+  const sim::BodySnapshot* ego = find_ego(snap);
+  if (o.view == View::topdown) {
+    const double extent = o.extent > 0 ? o.extent : scene.extent;
+    const sim::Vec2 half = topdown_half_size(extent, o.width, o.height);
+    // Centred on the junction, shifted only as far as it takes to keep the
+    // ego kEgoFrameMargin inside the frame (e.g. far down the stem at t = 0).
+    sim::Vec2 c = scene.junction.pose.p;
+    if (ego) {
+      const sim::Vec2 e = ego->box.pose.p;
+      const double mx = std::min(kEgoFrameMargin, half.x / 2), my = std::min(kEgoFrameMargin, half.y / 2);
+      c.x = std::clamp(c.x, e.x - half.x + mx, e.x + half.x - mx);
+      c.y = std::clamp(c.y, e.y - half.y + my, e.y + half.y - my);
+    }
+    return topdown_camera(c, extent, o.width, o.height);
+  }
+  if (!ego) throw std::invalid_argument("chase view: the snapshot has no ego vehicle");
   return chase_camera(ego->box.pose, o.width, o.height, o.chase);
 }
 
@@ -198,7 +232,21 @@ void SceneRenderer::draw_gl(const sim::StaticScene& scene, const sim::Snapshot& 
   if (o.overlays.route) tri.polyline(scene.ego_route, kRouteWidth, kRouteZ, colours::route, true);
 
   for (const auto& b : scene.occluders) tri.box(b.box, b.height, body_colour(b), false);
-  for (const auto& v : snap.vehicles) tri.box(v.box, v.height, body_colour(v), true);
+  ego_xyz_.clear();
+  ego_rgba_.clear();
+  Batch ego{ego_xyz_, ego_rgba_};
+  for (const auto& v : snap.vehicles) {
+    if (v.role == sim::BodyRole::ego) {
+      // Rings only from above: in a chase view the ego is plain in front of the camera.
+      if (o.view == View::topdown) ego.ring(v.box, v.height - 0.04, kEgoRingOuter, colours::ego_ring_outer);
+      if (o.view == View::topdown) ego.ring(v.box, v.height - 0.02, kEgoRingInner, colours::ego_ring_inner);
+      ego.box(v.box, v.height, body_colour(v), true);
+      continue;
+    }
+    if (v.role == sim::BodyRole::rival && v.perceived)
+      tri.ring(v.box, v.height - 0.02, kPerceivedRing, colours::perceived_ring);
+    tri.box(v.box, v.height, body_colour(v), true);
+  }
 
   if (o.overlays.rays)
     for (const auto& r : snap.rays) {
@@ -236,6 +284,14 @@ void SceneRenderer::draw_gl(const sim::StaticScene& scene, const sim::Snapshot& 
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, line_rgba_.data());
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(line_xyz_.size() / 3));
   }
+  if (!ego_xyz_.empty()) {
+    // Over everything (rays, badges' rivals, buildings in a chase view), but
+    // still depth-tested against itself so its own faces sort.
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glVertexPointer(3, GL_FLOAT, 0, ego_xyz_.data());
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, ego_rgba_.data());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(ego_xyz_.size() / 3));
+  }
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
   glFinish();
@@ -260,36 +316,289 @@ Rgba action_colour(const std::string& a) {
   return {120, 120, 120, 255};
 }
 
-void draw_legend(Image& img, const FrameOptions& o) {
-  struct Entry {
-    Rgba c;
-    const char* name;
-  };
-  std::vector<Entry> entries = {{colours::ego, "ego"},
-                                {colours::rival_cautious, "rival cautious"},
-                                {colours::rival_normal, "rival normal"},
-                                {colours::rival_aggressive, "rival aggressive"},
+struct Rect {
+  int x = 0, y = 0, w = 0, h = 0;
+  bool overlaps(const Rect& o) const {
+    return x < o.x + o.w && o.x < x + w && y < o.y + o.h && o.y < y + h;
+  }
+  Rect grown(int m) const { return {x - m, y - m, w + 2 * m, h + 2 * m}; }
+  bool empty() const { return w <= 0 || h <= 0; }
+};
+
+// Screen bounding box of a body grown by `margin` metres (footprint corners at
+// the ground and at the roof); empty when no corner is in front of the camera.
+Rect screen_rect(const Camera& cam, const sim::BodySnapshot& b, double margin = 0) {
+  sim::OrientedBox box = b.box;
+  box.length += 2 * margin;
+  box.width += 2 * margin;
+  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  for (const auto& c : box.corners())
+    for (double z : {0.0, b.height}) {
+      const Pixel p = cam.project(Vec3{c.x, c.y, z});
+      if (!p.in_front) continue;
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+  if (x1 < x0) return {};
+  const auto clampi = [](double v) { return static_cast<int>(std::clamp(v, -1e6, 1e6)); };
+  return {clampi(std::floor(x0)), clampi(std::floor(y0)), clampi(std::ceil(x1 - x0)) + 1,
+          clampi(std::ceil(y1 - y0)) + 1};
+}
+
+// The legend: colour swatches with short names flowing left to right in
+// rows along the bottom edge.
+struct LegendEntry {
+  Rgba colour;
+  const char* name;
+  bool ring = false;  // swatch drawn with a white ring (perceived / deciding)
+};
+
+std::vector<LegendEntry> legend_entries(const FrameOptions& o) {
+  std::vector<LegendEntry> e = {{colours::ego, "ego", true},
+                                {colours::rival_cautious, "cautious"},
+                                {colours::rival_normal, "normal"},
+                                {colours::rival_aggressive, "aggressive"},
+                                {{120, 120, 120, 255}, "perceived", true},
                                 {colours::parked_car, "parked car"},
                                 {colours::building, "building"}};
   if (o.overlays.rays) {
-    entries.push_back({colours::ray_clear, "sight ray clear"});
-    entries.push_back({colours::ray_blocked, "sight ray blocked"});
+    e.push_back({colours::ray_clear, "ray clear"});
+    e.push_back({colours::ray_blocked, "ray blocked"});
   }
-  if (o.overlays.route) entries.push_back({colours::route, "ego route"});
-  const int s = o.text_scale, line = (kCellHeight + 3) * s, sw = kCellHeight * s;
-  int w = 0;
-  for (const auto& e : entries) w = std::max(w, measure_text(e.name, s).width);
-  const int box_w = w + sw + 6 * s, box_h = static_cast<int>(entries.size()) * line + 4 * s;
-  const int x0 = 8, y0 = img.height - box_h - 8;
-  img.fill_rect(x0, y0, box_w, box_h, colours::label_background);
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    const int y = y0 + 2 * s + static_cast<int>(i) * line;
-    img.fill_rect(x0 + 2 * s, y, sw, sw - s, entries[i].c);
-    draw_text(img, x0 + 4 * s + sw, y, entries[i].name, colours::text, s);
+  if (o.overlays.route) e.push_back({colours::route, "route"});
+  if (o.overlays.dcs) {
+    e.push_back({colours::action_stop, "DC wants stop"});
+    e.push_back({colours::action_edge, "edge"});
+    e.push_back({colours::action_go, "go"});
+    e.push_back({{120, 120, 120, 255}, "deciding DC", true});
+  }
+  return e;
+}
+
+struct LegendItem {
+  LegendEntry entry;
+  int x = 0, y = 0;
+};
+struct LegendLayout {
+  Rect bar;
+  std::vector<LegendItem> items;
+};
+
+LegendLayout layout_legend(const FrameOptions& o) {
+  const int s = o.text_scale, pad = 2 * s, sw = (kCellHeight - 1) * s, gap = 7 * s;
+  const int line = (kCellHeight + 2) * s, x_min = 4 + pad, x_max = o.width - 4 - pad;
+  LegendLayout l;
+  int x = x_min, row = 0, widest = 0;
+  for (const auto& e : legend_entries(o)) {
+    const int w = sw + s * 2 + measure_text(e.name, s).width;
+    if (x > x_min && x + w > x_max) x = x_min, ++row;
+    l.items.push_back({e, x, row * line});
+    x += w + gap;
+    widest = std::max(widest, x - gap);
+  }
+  const int h = (row + 1) * line + 2 * pad - 2 * s;
+  l.bar = {4, o.height - 4 - h, widest - 4 + pad, h};
+  for (auto& i : l.items) i.y += l.bar.y + pad;
+  return l;
+}
+
+void draw_legend(Image& img, const FrameOptions& o, const LegendLayout& l) {
+  const int s = o.text_scale, sw = (kCellHeight - 1) * s;
+  img.fill_rect(l.bar.x, l.bar.y, l.bar.w, l.bar.h, colours::label_background);
+  for (const auto& i : l.items) {
+    if (i.entry.ring) img.fill_rect(i.x - s, i.y - s, sw + 2 * s, sw + 2 * s, colours::perceived_ring);
+    img.fill_rect(i.x, i.y, sw, sw, i.entry.colour);
+    draw_text(img, i.x + sw + 2 * s, i.y, i.entry.name, colours::text, s);
   }
 }
 
+struct TextBox {
+  Rect rect;
+  std::string text;
+};
+
+// Everything drawn after read-back, laid out before drawing so badges can
+// avoid the rest.
+struct FrameLayout {
+  TextBox caption, note, ego_label;  // empty text = not drawn
+  Rect ego;                          // the ego on screen (with its rings)
+  LegendLayout legend;
+  bool has_legend = false;
+  std::vector<BadgePlacement> badges;
+  int omitted = 0;
+};
+
+std::string badge_label(const DcBadge& b) {
+  return std::to_string(b.rival_id) + " " + b.action + (b.text.empty() ? "" : "  " + b.text);
+}
+
+std::string note_text(int omitted) {
+  return "+" + std::to_string(omitted) + (omitted == 1 ? " DC" : " DCs") + " not shown";
+}
+
+FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& snap,
+                         const FrameOptions& o, const Camera& cam) {
+  FrameLayout f;
+  const int s = o.text_scale, pad = s;
+  const auto box_of = [&](int x, int y, const std::string& text) {
+    const auto m = measure_text(text, s);
+    return TextBox{{x, y, m.width + 2 * pad, m.height + 2 * pad}, text};
+  };
+  int y = 4;
+  if (o.caption) {
+    f.caption = box_of(4, y, "t = " + fixed(snap.t, 2) + " s   visibility " + fixed(snap.visibility, 2));
+    y += f.caption.rect.h + 2 * s;
+  }
+  BadgeChoice choice;
+  if (o.overlays.dcs) {
+    choice = choose_badges(snap, o);
+    // Reserved at its widest (every DC unplaced) so placement cannot move it.
+    f.note = box_of(4, y, note_text(static_cast<int>(o.badges.size())));
+  }
+  if (const sim::BodySnapshot* ego = find_ego(snap)) {
+    f.ego = screen_rect(cam, *ego, o.view == View::topdown ? kEgoRingOuter : 0);
+    if (!o.ego_action.empty() && !f.ego.empty()) {
+      TextBox l = box_of(0, 0, "ego " + o.ego_action);
+      l.rect.x = f.ego.x + f.ego.w + 3 * s;
+      if (l.rect.x + l.rect.w > o.width - 2) l.rect.x = f.ego.x - 3 * s - l.rect.w;
+      l.rect.x = std::clamp(l.rect.x, 2, std::max(2, o.width - 2 - l.rect.w));
+      l.rect.y = std::clamp(f.ego.y + f.ego.h / 2 - l.rect.h / 2, 2, std::max(2, o.height - 2 - l.rect.h));
+      f.ego_label = l;
+    }
+  }
+  if (o.legend) f.legend = layout_legend(o), f.has_legend = true;
+
+  std::vector<Rect> hard;  // never covered by a badge
+  for (const TextBox* t : {&f.caption, &f.note, &f.ego_label})
+    if (!t->text.empty()) hard.push_back(t->rect);
+  if (!f.ego.empty()) hard.push_back(f.ego);
+  if (f.has_legend) hard.push_back(f.legend.bar);
+  // What a reader wants to see: avoided while there is room elsewhere (the
+  // open ground), covered only when there is not.
+  std::vector<Rect> soft;
+  for (const auto& v : snap.vehicles)
+    if (v.role != sim::BodyRole::ego)
+      if (Rect r = screen_rect(cam, v); !r.empty()) soft.push_back(r);
+  for (const auto& b : scene.occluders)
+    if (Rect r = screen_rect(cam, b); !r.empty()) soft.push_back(r);
+  {
+    sim::BodySnapshot j;
+    j.box = scene.junction;
+    j.height = 0;
+    if (Rect r = screen_rect(cam, j); !r.empty()) soft.push_back(r);
+  }
+  for (const auto& lane : scene.lanes)
+    for (std::size_t i = 0; i + 1 < lane.centerline.size(); ++i) {
+      // Each segment as a flat box (exact for the axis-aligned roads of the
+      // shipped worlds, a bounding box for diagonal ones).
+      const sim::Vec2 a = lane.centerline[i], b = lane.centerline[i + 1], d = b - a;
+      if (d.norm() < 1e-9) continue;
+      sim::BodySnapshot seg;
+      seg.box = {{(a + b) * 0.5, std::atan2(d.y, d.x)}, d.norm(), lane.width};
+      seg.height = 0;
+      if (Rect r = screen_rect(cam, seg); !r.empty()) soft.push_back(r);
+    }
+
+  const int gap = 3 * s;
+  for (const auto& badge : choice.shown) {
+    const auto v = std::find_if(snap.vehicles.begin(), snap.vehicles.end(),
+                                [&](const auto& b) { return b.id == badge.rival_id; });
+    Rect r = screen_rect(cam, *v);
+    const bool on_screen = !r.empty() && r.x < o.width && r.y < o.height && r.x + r.w > 0 && r.y + r.h > 0;
+    if (!on_screen && (!badge.deciding || r.empty())) {
+      ++choice.omitted;  // out of the frame (or behind a chase camera)
+      continue;
+    }
+    // Clamp to the frame: a rival off-screen gets a badge at the edge, its
+    // leader line pointing out towards it.
+    r.x = std::clamp(r.x, 0, o.width - 1);
+    r.y = std::clamp(r.y, 0, o.height - 1);
+    r.w = std::clamp(r.w, 1, o.width - r.x);
+    r.h = std::clamp(r.h, 1, o.height - r.y);
+    const Pixel roof = cam.project(Vec3{v->box.pose.p.x, v->box.pose.p.y, v->height});
+    BadgePlacement p;
+    p.badge = badge;
+    p.label = badge_label(badge);
+    const auto m = measure_text(p.label, s);
+    p.w = m.width + 2 * pad;
+    p.h = m.height + 2 * pad;
+    p.anchor_x = std::clamp(static_cast<int>(roof.x), 0, o.width - 1);
+    p.anchor_y = std::clamp(static_cast<int>(roof.y), 0, o.height - 1);
+    // Just above the rival first, then just below, then a row further out
+    // each way, centred on it or flush to either side: the first spot that
+    // covers no other badge, the ego, the caption or the legend (and, on a
+    // first pass, no other vehicle).
+    bool placed = false;
+    for (int pass = 0; pass < 2 && !placed; ++pass)
+      for (int k = 0; !placed; ++k) {
+        bool in_frame = false;
+        for (int side = 0; side < 2 && !placed; ++side) {
+          const int by = side == 0 ? r.y - gap - p.h - k * (p.h + gap) : r.y + r.h + gap + k * (p.h + gap);
+          if (by < 2 || by + p.h > o.height - 2) continue;
+          in_frame = true;
+          for (int bx : {p.anchor_x - p.w / 2, p.anchor_x - 4 * s, p.anchor_x + 4 * s - p.w}) {
+            const Rect b{std::clamp(bx, 2, std::max(2, o.width - 2 - p.w)), by, p.w, p.h};
+            const auto hits = [&](const Rect& q) { return b.overlaps(q.grown(s)); };
+            if (std::any_of(hard.begin(), hard.end(), hits)) continue;
+            if (pass == 0 && std::any_of(soft.begin(), soft.end(), hits)) continue;
+            p.x = b.x, p.y = b.y;
+            placed = true;
+            break;
+          }
+        }
+        if (!in_frame) break;
+      }
+    if (!placed) {
+      ++choice.omitted;
+      continue;
+    }
+    hard.push_back({p.x, p.y, p.w, p.h});
+    f.badges.push_back(std::move(p));
+  }
+  f.omitted = choice.omitted;
+  if (o.overlays.dcs) {
+    if (f.omitted > 0) f.note.text = note_text(f.omitted);
+    else f.note.text.clear();
+  }
+  return f;
+}
+
 }  // namespace
+
+BadgeChoice choose_badges(const sim::Snapshot& snap, const FrameOptions& o) {
+  const sim::BodySnapshot* ego = find_ego(snap);
+  struct Candidate {
+    int group;
+    double distance;
+    int id;
+    std::size_t index;
+  };
+  std::vector<Candidate> c;
+  for (std::size_t i = 0; i < o.badges.size(); ++i) {
+    const auto& b = o.badges[i];
+    const auto v = std::find_if(snap.vehicles.begin(), snap.vehicles.end(), [&](const auto& x) {
+      return x.id == b.rival_id && x.role == sim::BodyRole::rival;
+    });
+    if (v == snap.vehicles.end()) continue;
+    const double d = ego ? (v->box.pose.p - ego->box.pose.p).norm() : 0;
+    const int group = b.deciding ? 0 : v->perceived ? 1 : d <= o.badge_radius ? 2 : -1;
+    if (group >= 0) c.push_back({group, d, b.rival_id, i});
+  }
+  std::sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) {
+    return std::tie(a.group, a.distance, a.id) < std::tie(b.group, b.distance, b.id);
+  });
+  BadgeChoice out;
+  for (const auto& k : c)
+    if (static_cast<int>(out.shown.size()) < o.max_badges || k.group == 0)
+      out.shown.push_back(o.badges[k.index]);
+  out.omitted = static_cast<int>(o.badges.size() - out.shown.size());
+  return out;
+}
+
+std::vector<BadgePlacement> SceneRenderer::place_badges(const sim::StaticScene& scene,
+                                                        const sim::Snapshot& snap,
+                                                        const FrameOptions& o) {
+  return layout_frame(scene, snap, o, camera(scene, snap, o)).badges;
+}
 
 Image SceneRenderer::render(const sim::StaticScene& scene, const sim::Snapshot& snap,
                             const FrameOptions& o) {
@@ -299,44 +608,29 @@ Image SceneRenderer::render(const sim::StaticScene& scene, const sim::Snapshot& 
   Image img = Image::from_bottom_up(ctx_.pixels().data(), o.width, o.height);
 
   const int s = o.text_scale;
-  std::vector<std::array<int, 4>> placed;  // x, y, w, h of the badges drawn so far
-  if (o.overlays.dcs)
-    for (const auto& badge : o.badges) {
-      const auto v = std::find_if(snap.vehicles.begin(), snap.vehicles.end(),
-                                  [&](const auto& b) { return b.id == badge.rival_id; });
-      if (v == snap.vehicles.end()) continue;  // the DC's rival is not in this snapshot
-      const Pixel p = cam.project(Vec3{v->box.pose.p.x, v->box.pose.p.y, v->height});
-      if (!p.in_front) continue;
-      const std::string text = "DC " + std::to_string(badge.rival_id) + ": " + badge.action +
-                               (badge.text.empty() ? "" : "\n" + badge.text);
-      Rgba bg = action_colour(badge.action);
-      bg.a = 210;
-      // Rivals bunch up near the junction: push a badge down until it no
-      // longer overlaps one already placed, so every label stays readable.
-      const auto size = measure_text(text, s);
-      const int w = size.width + 4 * s, h = size.height + 4 * s;
-      int bx = static_cast<int>(p.x) + 6 * s, by = static_cast<int>(p.y) - 14 * s;
-      for (bool moved = true; moved;) {
-        moved = false;
-        for (const auto& r : placed)
-          if (bx < r[0] + r[2] && r[0] < bx + w && by < r[1] + r[3] && r[1] < by + h) {
-            by = r[1] + r[3] + s;
-            moved = true;
-          }
-      }
-      placed.push_back({bx, by, w, h});
-      draw_label(img, bx, by, text, colours::text_dark, bg, s, 2 * s);
-    }
-  int y = 8;
-  if (o.caption) {
-    const std::string cap = "t = " + fixed(snap.t, 2) + " s   visibility " + fixed(snap.visibility, 2);
-    y += draw_label(img, 8, y, cap, colours::text, colours::label_background, s, 2 * s).height + 4;
+  const FrameLayout f = layout_frame(scene, snap, o, cam);
+  // Leader lines first, so a badge is never crossed by another's line.
+  for (const auto& p : f.badges) {
+    const int lx = std::clamp(p.anchor_x, p.x + 2 * s, p.x + p.w - 2 * s);
+    const int ly = p.anchor_y >= p.y + p.h ? p.y + p.h : p.anchor_y <= p.y ? p.y : p.y + p.h / 2;
+    img.draw_line(lx, ly, p.anchor_x, p.anchor_y, colours::leader_shadow, s + 2);
+    img.draw_line(lx, ly, p.anchor_x, p.anchor_y, action_colour(p.badge.action), s);
   }
-  if (!o.ego_action.empty()) {
-    Rgba bg = action_colour(o.ego_action);
-    draw_label(img, 8, y, "ego action: " + o.ego_action, colours::text_dark, bg, s, 2 * s);
+  for (const auto& p : f.badges) {
+    Rgba bg = action_colour(p.badge.action);
+    bg.a = 230;
+    draw_label(img, p.x, p.y, p.label, colours::text_dark, bg, s, s);
+    // A thin dark edge lifts green badges off the grass; the deciding DC's is white.
+    if (p.badge.deciding) img.draw_rect(p.x - s, p.y - s, p.w + 2 * s, p.h + 2 * s, colours::text, s);
+    else img.draw_rect(p.x, p.y, p.w, p.h, colours::leader_shadow, 1);
   }
-  if (o.legend) draw_legend(img, o);
+  if (!f.ego_label.text.empty())
+    draw_label(img, f.ego_label.rect.x, f.ego_label.rect.y, f.ego_label.text, colours::text_dark,
+               action_colour(o.ego_action), s, s);
+  for (const TextBox* t : {&f.caption, &f.note})
+    if (!t->text.empty())
+      draw_label(img, t->rect.x, t->rect.y, t->text, colours::text, colours::label_background, s, s);
+  if (f.has_legend) draw_legend(img, o, f.legend);
   return img;
 }
 

@@ -67,6 +67,8 @@ void add_render(CLI::App& app) {
     std::string world, env, model, at, view = "topdown", size = "1280x720", overlays, out;
     std::uint64_t seed = 0;
     double every = 0;
+    double extent = render::FrameOptions{}.extent;
+    int max_badges = render::FrameOptions{}.max_badges;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--world", a->world, "World file (XML), e.g. worlds/t_intersection.xml")->required()->check(CLI::ExistingFile);
@@ -78,7 +80,17 @@ void add_render(CLI::App& app) {
   at->excludes(every);
   cmd->add_option("--view", a->view, "Camera: topdown or chase")->check(CLI::IsMember({"topdown", "chase"}))->capture_default_str();
   cmd->add_option("--size", a->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--overlays", a->overlays, "Comma-separated subset of rays,route,dcs (default none)");
+  cmd->add_option("--overlays", a->overlays,
+                  "Comma-separated subset of rays,route,dcs (default none). dcs: one badge line per "
+                  "decision component that matters (the deciding one, rivals perceived or within "
+                  "35 m), e.g. '13 stop  rv=at .62 blk=yes .81 los=no .55'");
+  cmd->add_option("--extent", a->extent,
+                  "Top-down view: metres from the junction to the nearer image edge (the frame "
+                  "shifts only to keep the ego in view)")
+      ->check(CLI::Range(2.0, 1000.0))->capture_default_str();
+  cmd->add_option("--max-badges", a->max_badges,
+                  "With --overlays dcs: at most this many DC badges (the deciding DC always shown)")
+      ->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--out", a->out, "Output folder (created)")->required();
   cmd->callback([a, at, every] {
     if (at->count() == 0 && every->count() == 0)
@@ -87,6 +99,8 @@ void add_render(CLI::App& app) {
     o.view = render::parse_view(a->view);
     std::tie(o.width, o.height) = parse_size(a->size);
     o.overlays = render::parse_overlays(a->overlays);
+    o.extent = a->extent;
+    o.max_badges = a->max_badges;
     const std::vector<double> times = at->count() ? parse_times(a->at) : std::vector<double>{};
     const auto scenario = worlds::load_world(a->world);
     const auto env = agents::select_environment(scenario, a->env);

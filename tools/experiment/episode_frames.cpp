@@ -1,11 +1,35 @@
 #include "tools/experiment/episode_frames.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "planner/belief_summary.h"
 #include "planner/stop_uncontrolled.h"
 
 namespace efsim::experiment {
+
+std::string badge_belief_text(const std::vector<planner::FactorMarginal>& marginals) {
+  // Short names for the three factors a reader needs to see why a DC wants
+  // what it wants; the ego's own position and the rival's aggressiveness are
+  // left out to keep the badge on one short line.
+  static const std::pair<const char*, const char*> shown[] = {
+      {"rival_pos", "rv"}, {"rival_blocking", "blk"}, {"clr_line_of_sight", "los"}};
+  std::string out;
+  for (const auto& [factor, label] : shown) {
+    const auto m = std::find_if(marginals.begin(), marginals.end(),
+                                [&](const auto& f) { return f.factor == factor; });
+    if (m == marginals.end()) continue;
+    const auto& [value, p] = m->leading();
+    char prob[8];
+    // ".62": two decimals without the leading zero; a certain value shows "1.0".
+    if (p >= 0.995) std::snprintf(prob, sizeof prob, "1.0");
+    else std::snprintf(prob, sizeof prob, ".%02d", static_cast<int>(std::lround(p * 100)));
+    if (!out.empty()) out += ' ';
+    out += std::string(label) + "=" + value + " " + prob;
+  }
+  return out;
+}
 
 std::string frame_file_name(double t) {
   char b[32];
@@ -25,14 +49,10 @@ void FrameCapture::on_step(const agents::StepView& v) {
   if (v.decision && v.components) {
     const auto& space = planner::stop_uncontrolled_space();
     for (const auto& dc : v.decision->dcs) {
-      render::DcBadge badge{dc.rival_id, planner::action_name(dc.wanted), ""};
-      if (const auto it = v.components->find(dc.rival_id); it != v.components->end()) {
-        const auto& b = it->second.belief;
-        const auto best = std::max_element(b.begin(), b.end()) - b.begin();
-        char p[16];
-        std::snprintf(p, sizeof p, " %.2f", b[static_cast<std::size_t>(best)]);
-        badge.text = space.name(static_cast<std::size_t>(best)) + p;
-      }
+      render::DcBadge badge{dc.rival_id, planner::action_name(dc.wanted), "",
+                            dc.rival_id == v.decision->deciding_rival};
+      if (const auto it = v.components->find(dc.rival_id); it != v.components->end())
+        badge.text = badge_belief_text(planner::marginals(space, it->second.belief));
       o.badges.push_back(badge);
     }
   }

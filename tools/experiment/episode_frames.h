@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agents/episode.h"
+#include "planner/belief_summary.h"
 #include "render/image.h"
 #include "render/scene_renderer.h"
 
@@ -37,6 +38,11 @@ class FrameCapture : public agents::StepObserver {
   std::vector<std::string> captions_;
   std::vector<std::filesystem::path> written_;
 };
+
+// A badge's belief text from a DC's marginals: the leading value of the
+// rival's position, blocking and line of sight with two-decimal
+// probabilities, e.g. "rv=at .62 blk=yes .81 los=no .55".
+std::string badge_belief_text(const std::vector<planner::FactorMarginal>& marginals);
 
 // "t006.30.png": frames sort by time.
 std::string frame_file_name(double t);
