@@ -111,6 +111,7 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
   Ego ego(sc.ego, sc.modia.stop_hold_s, route, stop_line_s(route, sc.stop_line_a, sc.stop_line_b));
   const int ego_id = world.add_vehicle(ego.footprint(), sc.ego.height_m, sim::BodyRole::ego);
   Traffic traffic(sc, env.behavior, env.density.vehicles, world);
+  traffic.set_ego_path(route, sc.ego.length_m, sc.ego.width_m, ego.stop_line_s());
   traffic.spawn_initial(rng, {ego_id, ego.footprint(), ego.speed()});
   Perception perception(sc, world, traffic, ego, ego_id);
   planner::ModiaConfig mc;
@@ -164,7 +165,8 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
     const planner::Action applied = ego.apply(wanted, dt);
     const sim::OrientedBox ego_box = ego.footprint();
     world.set_pose(ego_id, ego_box.pose);
-    traffic.step(t, dt, rng, {ego_id, ego_box, ego.speed()});
+    traffic.step(t, dt, rng,
+                 {ego_id, ego_box, ego.speed(), ego.center_s(), ego.released() && ego.front_s() > ego.stop_line_s()});
 
     res.metrics.discomfort += std::abs(ego.accel()) * dt;
     double nearest = std::numeric_limits<double>::infinity();

@@ -35,6 +35,32 @@ sim::OrientedBox Traffic::box_at(int route, double s) const {
   return b;
 }
 
+bool Traffic::in_corridor(int route, const sim::OrientedBox& box) const {
+  const auto& path = routes_[route];
+  const double s_o = path.project(box.pose.p);
+  const sim::Pose2 q = path.pose_at(s_o);
+  const sim::Vec2 off = box.pose.p - q.p;
+  if (std::abs(off.dot(q.forward())) > 0.5 * box.length + 0.5 * box.width) return false;
+  return std::abs(off.dot(q.left())) <= 0.5 * route_width_[route] + half_extent(box, q.left());
+}
+
+void Traffic::set_ego_path(const sim::Polyline& route, double length, double width, double from_s) {
+  constexpr double step = 0.1;  // m: computed once per episode
+  conflicts_.assign(routes_.size(), {});
+  for (std::size_t i = 0; i < routes_.size(); ++i) {
+    for (double s = std::max(0.0, from_s); s <= route.length(); s += step) {
+      sim::OrientedBox b;
+      b.pose = route.pose_at(s);
+      b.length = length;
+      b.width = width;
+      if (in_corridor(static_cast<int>(i), b)) {
+        conflicts_[i] = {true, s, b};
+        break;
+      }
+    }
+  }
+}
+
 int Traffic::pick_route(Rng& rng) const {
   double total = 0;
   for (double w : weights_) total += w;
@@ -153,7 +179,15 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
     for (std::size_t f = 0; f < found[i].size(); ++f)
       if (!skip[i][f]) obstacles.push_back({rivals_[found[i][f].first].id, found[i][f].second});
     if (ego.id >= 0) {
-      const Leader l = in_path(r, ego);
+      Leader l = in_path(r, ego);
+      // Not in the corridor yet but pulling out towards it: yield if it can still stop.
+      if (!l.present && ego.pulling_out && r.route < static_cast<int>(conflicts_.size())) {
+        const Conflict& c = conflicts_[r.route];
+        if (c.any && ego.route_s < c.ego_s) {
+          const Leader v = in_path(r, {ego.id, c.box, 0.0});
+          if (v.present && r.speed * r.speed <= 2.0 * behavior_.max_braking_mps2 * v.gap) l = v;
+        }
+      }
       if (l.present) obstacles.push_back({ego.id, l});
     }
     std::vector<std::pair<int, double>> noticed;

@@ -35,12 +35,25 @@ struct Obstacle {
   int id = -1;
   sim::OrientedBox box;
   double speed = 0;
+  // The ego only: its centre's arc length on its route, and whether it is
+  // pulling out (released at the stop sign with its front past the line).
+  double route_s = -1;
+  bool pulling_out = false;
 };
 
 class Traffic {
  public:
   // `world` must outlive the Traffic; count rivals of `behavior`.
   Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int count, sim::World& world);
+
+  // The ego's route (centre line) and footprint size, from `from_s` on
+  // (past the stop line): for every rival route, the first ego position
+  // whose footprint enters that route's corridor (the conflict point). A
+  // rival yields to an ego that is pulling out and has not reached its
+  // conflict point yet, as to a standing car there, if it can still stop
+  // before it with max_braking_mps2; else it carries on (and reacts to the
+  // ego's footprint only once it is in its corridor).
+  void set_ego_path(const sim::Polyline& route, double length, double width, double from_s);
 
   // Places up to `count` rivals at random free spots (free of `ego` and the
   // occluders by spawn_clearance_m); fewer if no free spot is found in
@@ -59,6 +72,13 @@ class Traffic {
 
  private:
   sim::OrientedBox box_at(int route, double s) const;
+  bool in_corridor(int route, const sim::OrientedBox& box) const;
+  struct Conflict {
+    bool any = false;
+    double ego_s = 0;       // ego centre arc length where its footprint first enters the corridor
+    sim::OrientedBox box;   // the ego's footprint there
+  };
+  std::vector<Conflict> conflicts_;
   int pick_route(Rng& rng) const;
   bool spot_free(const sim::OrientedBox& box, const Obstacle& ego, double clearance) const;
   void add_rival(int route, double s, double speed, double desired);
