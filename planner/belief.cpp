@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -70,11 +71,15 @@ void check_args(const Pomdp& m, std::span<const double> belief, int action,
 
 namespace {
 
-// Aligned (the stored pairs) and 8-byte aligned (two neighbours of b) loads.
+// Loads of two doubles: a stored pair (16-byte aligned) and two neighbours of
+// b (only 8-byte aligned; memcpy makes that explicit to every compiler).
 using v2d_a = double __attribute__((vector_size(16), may_alias));
-using v2d_u = double __attribute__((vector_size(16), aligned(8), may_alias));
 inline v2d ld_a(const void* p) { return *static_cast<const v2d_a*>(p); }
-inline v2d ld_u(const double* p) { return *reinterpret_cast<const v2d_u*>(p); }
+inline v2d ld_u(const double* p) {
+  v2d v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
 
 // Σ_j val[j]·(b[c_j], b[c_j+1]) over one stored row of n blocks (n = N when
 // N > 0), lanes not yet added: even blocks and odd blocks go to two
