@@ -478,16 +478,19 @@ FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& sna
   for (const auto& v : snap.vehicles)
     if (v.role != sim::BodyRole::ego)
       if (Rect r = screen_rect(cam, v); !r.empty()) soft.push_back(r);
+  // From above, the road, the junction and the occluders too; a chase view
+  // shows little else, so there the badges only avoid other vehicles.
+  const bool topdown = o.view == View::topdown;
   for (const auto& b : scene.occluders)
-    if (Rect r = screen_rect(cam, b); !r.empty()) soft.push_back(r);
-  {
+    if (Rect r = screen_rect(cam, b); topdown && !r.empty()) soft.push_back(r);
+  if (topdown) {
     sim::BodySnapshot j;
     j.box = scene.junction;
     j.height = 0;
     if (Rect r = screen_rect(cam, j); !r.empty()) soft.push_back(r);
   }
   for (const auto& lane : scene.lanes)
-    for (std::size_t i = 0; i + 1 < lane.centerline.size(); ++i) {
+    for (std::size_t i = 0; topdown && i + 1 < lane.centerline.size(); ++i) {
       // Each segment as a flat box (exact for the axis-aligned roads of the
       // shipped worlds, a bounding box for diagonal ones).
       const sim::Vec2 a = lane.centerline[i], b = lane.centerline[i + 1], d = b - a;

@@ -1,10 +1,15 @@
 // End-to-end tests of efsim render, policy-map and plot.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
+#include "planner/belief_summary.h"
+#include "planner/stop_uncontrolled.h"
+#include "render/colours.h"
 #include "render/image.h"
+#include "tools/experiment/episode_frames.h"
 #include "tests/cli/cli_runner.h"
 
 using efsim::test::read_text;
@@ -138,7 +143,56 @@ TEST_CASE("render writes one PNG per requested time and a contact sheet") {
   bad = run_efsim(base + " --at 1 --overlays rays,sky");
   CHECK(bad.status == 1);
   CHECK(bad.err.find("unknown overlay 'sky'") != std::string::npos);
+  CHECK(run_efsim(base + " --at 1 --extent 0").status == 2);
+  CHECK(run_efsim(base + " --at 1 --extent wide").status == 2);
+  CHECK(run_efsim(base + " --at 1 --max-badges 0").status == 2);
   bad = run_efsim(base + " --at 1,x");
   CHECK(bad.status == 1);
   CHECK(bad.err.find("--at: not a time in seconds: 'x'") != std::string::npos);
+}
+
+TEST_CASE("render --extent frames the junction: a smaller extent shows it larger") {
+  const std::string world = std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml";
+  TempDir tmp;
+  // t = 5 s: the ego waits at the stop line, more than 7 m inside both
+  // frames, so both are centred on the junction. The yellow junction outline
+  // (7 m box, 0.3 m lines: 7.3 m outside) spans 7.3 * 180 / (2 E) pixels.
+  const double extents[2] = {30, 20};
+  for (double extent : extents) {
+    const auto dir = tmp / ("e" + std::to_string(static_cast<int>(extent)));
+    const auto r = run_efsim("render --world '" + world + "' --env no-med-normal --seed 3 --at 5 --size 320x180 "
+                             "--extent " + std::to_string(extent) + " --out '" + dir.string() + "'");
+    REQUIRE_MESSAGE(r.status == 0, r.err);
+    const auto img = efsim::render::read_png(dir / "t005.00.png");
+    int x0 = img.width, x1 = -1, y0 = img.height, y1 = -1;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        if (img.at(x, y) == efsim::render::colours::junction)
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    const double span = 7.3 * 180 / (2 * extent);  // 21.9 px at 30 m, 32.85 px at 20 m
+    CAPTURE(extent);
+    CHECK(x1 - x0 + 1 == doctest::Approx(span).epsilon(2.0 / span));
+    CHECK(y1 - y0 + 1 == doctest::Approx(span).epsilon(2.0 / span));
+    CHECK((x0 + x1 + 1) / 2.0 == doctest::Approx(160).epsilon(1.5 / 160));
+    CHECK((y0 + y1 + 1) / 2.0 == doctest::Approx(90).epsilon(1.5 / 90));
+  }
+}
+
+TEST_CASE("badge belief text: leading rival_pos, blocking and line of sight, two decimals") {
+  const auto& space = efsim::planner::stop_uncontrolled_space();
+  std::vector<double> b(space.size(), 0.0);
+  // Two states: rival at/blocking yes/los no (0.7) and inside/no/no (0.3).
+  efsim::planner::StateTuple s1, s2;
+  s1.ego = efsim::planner::Position::at;
+  s1.rival = efsim::planner::Position::at;
+  s1.blocking = true;
+  s1.clear_line_of_sight = false;
+  s2 = s1;
+  s2.rival = efsim::planner::Position::inside;
+  s2.blocking = false;
+  b[static_cast<std::size_t>(s1.index())] = 0.7;
+  b[static_cast<std::size_t>(s2.index())] = 0.3;
+  CHECK(efsim::experiment::badge_belief_text(efsim::planner::marginals(space, b)) ==
+        "rv=at .70 blk=yes .70 los=no 1.0");
+  CHECK(efsim::experiment::badge_belief_text({}) == "");
 }

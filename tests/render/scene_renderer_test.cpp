@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "render/colours.h"
+#include "render/text.h"
 #include "render/scene_renderer.h"
 #include "tests/render/test_scene.h"
 
@@ -71,8 +72,9 @@ TEST_CASE("top-down frame: ego and occluder colours where they stand, background
         buildings += img.at(x, y) == colours::building;
       }
     if (occluders) {
-      // The building is 16 m x 16 m = 72 x 72 px.
-      CHECK(buildings == doctest::Approx(72 * 72).epsilon(0.05));
+      // Default extent 32 m: 360 px / 64 m = 5.625 px/m, so the 16 m x 16 m
+      // building is 90 x 90 px.
+      CHECK(buildings == doctest::Approx(90 * 90).epsilon(0.05));
       CHECK(parked > 0);
     } else {
       CHECK(parked == 0);
@@ -121,4 +123,141 @@ TEST_CASE("chase view puts the ego low in the middle of the frame, sky at the to
   CHECK(img.at(160, 2) == colours::sky);
   efsim::sim::Snapshot no_ego;
   CHECK_THROWS_WITH(renderer.render(scene, no_ego, o), doctest::Contains("no ego vehicle"));
+}
+
+namespace {
+FrameOptions bare(int w = 640, int h = 360) {
+  FrameOptions o;
+  o.width = w;
+  o.height = h;
+  o.legend = false;
+  o.caption = false;
+  return o;
+}
+efsim::sim::BodySnapshot rival(int id, efsim::sim::Vec2 p, bool perceived) {
+  efsim::sim::BodySnapshot r;
+  r.id = id;
+  r.role = efsim::sim::BodyRole::rival;
+  r.behavior = 1;
+  r.box = {{p, 0}, 4.5, 1.8};
+  r.perceived = perceived;
+  return r;
+}
+}  // namespace
+
+TEST_CASE("top-down framing: --extent metres to the nearer edge, shifted only to keep the ego in") {
+  const auto scene = make_scene();
+  auto snap = make_snapshot();
+  FrameOptions o = bare();
+  o.extent = 20;  // 360 px / 40 m = 9 px per metre
+  Camera cam = SceneRenderer::camera(scene, snap, o);
+  CHECK(cam.project(Vec3{0, 0, 0}).x == doctest::Approx(320));  // junction centred
+  CHECK(cam.project(Vec3{0, 0, 0}).y == doctest::Approx(180));
+  CHECK(cam.project(Vec3{10, 10, 0}).x == doctest::Approx(410));
+  CHECK(cam.project(Vec3{10, 10, 0}).y == doctest::Approx(90));
+  // The ego 40 m down the stem: the centre moves to y = -40 + 20 - 7 = -27
+  // (7 m margin), x stays on the junction.
+  snap.vehicles[0].box.pose.p = {1.75, -40};
+  cam = SceneRenderer::camera(scene, snap, o);
+  CHECK(cam.project(Vec3{1.75, -40, 0}).x == doctest::Approx(320 + 1.75 * 9));
+  CHECK(cam.project(Vec3{1.75, -40, 0}).y == doctest::Approx(180 + 13 * 9));
+  CHECK(cam.project(Vec3{0, -27, 0}).y == doctest::Approx(180));
+  // extent <= 0 falls back to the scene's own (40 m): 4.5 px per metre.
+  o.extent = 0;
+  snap = make_snapshot();
+  CHECK(SceneRenderer::camera(scene, snap, o).project(Vec3{10, 10, 0}).x == doctest::Approx(365));
+  CHECK_THROWS_WITH(topdown_camera({0, 0}, -1, 64, 64), doctest::Contains("extent must be a positive"));
+}
+
+TEST_CASE("the ego is drawn over everything, ringed white then black; perceived rivals ringed white") {
+  SceneRenderer renderer(640, 360);
+  FrameOptions o = bare();
+  o.extent = 10;  // 18 px per metre: rings of 0.3 m are 5 px wide
+  const auto scene = make_scene(false);
+  auto snap = make_snapshot();
+  // A 3 m tall truck overlapping the ego's rear would hide it from above.
+  efsim::sim::BodySnapshot truck = rival(7, {1.75, -12}, false);
+  truck.box.pose.yaw = std::numbers::pi / 2;  // along the stem, under the ego
+  truck.height = 3;
+  snap.vehicles.push_back(truck);
+  snap.vehicles.push_back(rival(8, {-6, 1.75}, true));   // perceived
+  snap.vehicles.push_back(rival(9, {6, -1.75}, false));  // not perceived
+  const Image img = renderer.render(scene, snap, o);
+  const Camera cam = SceneRenderer::camera(scene, snap, o);
+  CHECK(pixel_at(img, cam, {1.75, -11}) == colours::ego);            // over the truck
+  CHECK(pixel_at(img, cam, {1.75 + 0.9 + 0.15, -10}) == colours::ego_ring_inner);
+  CHECK(pixel_at(img, cam, {1.75 + 0.9 + 0.45, -10}) == colours::ego_ring_outer);
+  CHECK(pixel_at(img, cam, {1.75, -13.8}) == colours::rival_normal);  // the truck beyond the rings
+  CHECK(pixel_at(img, cam, {-6, 1.75 + 0.9 + 0.17}) == colours::perceived_ring);
+  CHECK(pixel_at(img, cam, {-6, 1.75}) == colours::rival_normal);
+  CHECK(pixel_at(img, cam, {6, -1.75 - 0.9 - 0.17}) == colours::road);  // no ring when unseen
+  CHECK(pixel_at(img, cam, {6, -1.75}) == colours::rival_normal);
+}
+
+TEST_CASE("choose_badges: deciding DC first, then perceived, then near; at most max_badges") {
+  auto snap = make_snapshot();  // ego at (1.75, -10); rival 3 perceived at (-25, 1.75)
+  snap.vehicles.push_back(rival(4, {1.75, 30}, false));    // 40.0 m away, unseen
+  snap.vehicles.push_back(rival(5, {11.75, -10}, false));  // 10 m, unseen
+  snap.vehicles.push_back(rival(6, {21.75, -10}, false));  // 20 m, unseen
+  snap.vehicles.push_back(rival(7, {1.75, -70}, false));   // 60 m, unseen, but deciding
+  FrameOptions o = bare();
+  o.badges = {{3, "go", "", false}, {4, "go", "", false}, {5, "edge", "", false},
+              {6, "stop", "", false}, {7, "stop", "", true}, {42, "go", "", false}};
+  auto c = choose_badges(snap, o);
+  REQUIRE(c.shown.size() == 4);
+  CHECK(c.shown[0].rival_id == 7);  // deciding
+  CHECK(c.shown[1].rival_id == 3);  // perceived (26.9 m)
+  CHECK(c.shown[2].rival_id == 5);  // near, nearest first
+  CHECK(c.shown[3].rival_id == 6);
+  CHECK(c.omitted == 2);  // 4 is beyond 35 m and unseen; 42 is not in the snapshot
+  o.max_badges = 2;
+  c = choose_badges(snap, o);
+  REQUIRE(c.shown.size() == 2);
+  CHECK(c.shown[1].rival_id == 3);
+  CHECK(c.omitted == 4);
+  o.max_badges = 0;  // the deciding DC is never dropped
+  c = choose_badges(snap, o);
+  REQUIRE(c.shown.size() == 1);
+  CHECK(c.shown[0].rival_id == 7);
+}
+
+TEST_CASE("badges: one line each, no two overlapping, clear of the ego; deciding badge framed white") {
+  SceneRenderer renderer(640, 360);
+  FrameOptions o = bare();
+  o.caption = true;
+  o.legend = true;
+  o.text_scale = 1;
+  o.overlays = parse_overlays("dcs");
+  o.ego_action = "stop";
+  const auto scene = make_scene();
+  auto snap = make_snapshot();
+  // Five rivals bunched on the through road near the junction.
+  for (int k = 0; k < 5; ++k) snap.vehicles.push_back(rival(10 + k, {-8.0 + 5 * k, k % 2 ? 1.75 : -1.75}, true));
+  o.badges.push_back({3, "go", "rv=before .70 blk=no .90 los=no .55", false});
+  for (int k = 0; k < 5; ++k)
+    o.badges.push_back({10 + k, k == 2 ? "stop" : "go", "rv=at .62 blk=yes .81 los=no .55", k == 2});
+  const auto placed = SceneRenderer::place_badges(scene, snap, o);
+  REQUIRE(placed.size() == 6);
+  const Camera cam = SceneRenderer::camera(scene, snap, o);
+  Pixel e0 = cam.project(Vec3{1.75 - 1.5, -10 - 2.9, 0}), e1 = cam.project(Vec3{1.75 + 1.5, -10 + 2.9, 1.5});
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    const auto& a = placed[i];
+    CHECK(a.h == (kCellHeight - 1) + 2);  // one line of text plus its pad
+    CHECK(a.label.find('\n') == std::string::npos);
+    CHECK(a.x >= 0);
+    CHECK(a.x + a.w <= 640);
+    CHECK(a.y >= 0);
+    // Not over the ego (its footprint plus rings).
+    CHECK((a.x + a.w <= e0.x || a.x >= e1.x || a.y + a.h <= e1.y || a.y >= e0.y));
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto& b = placed[j];
+      CHECK_MESSAGE((a.x + a.w <= b.x || b.x + b.w <= a.x || a.y + a.h <= b.y || b.y + b.h <= a.y),
+                    a.label << " overlaps " << b.label);
+    }
+  }
+  CHECK(placed[0].badge.rival_id == 12);  // the deciding DC is placed first
+  CHECK(placed[0].label == "12 stop  rv=at .62 blk=yes .81 los=no .55");
+  const Image img = renderer.render(scene, snap, o);
+  CHECK(img.at(placed[0].x - 1, placed[0].y + placed[0].h / 2) == colours::text);  // white frame
+  CHECK(pixel_at(img, cam, {1.75, -10}, 1.5) == colours::ego);
 }

@@ -1,6 +1,7 @@
 // Render benchmarks: one top-down 1280x720 frame of a T-intersection snapshot
 // (GL draw + read-back + flip, then the text overlays), and PNG encoding of
-// that frame (fast and default zlib settings). Target: frame <= 15 ms.
+// that frame (fast and default zlib settings). Target: frame <= 15 ms. The
+// frame has 15 DCs, so badge choice and placement are part of the time.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -53,6 +54,7 @@ sim::Snapshot snapshot() {
     r.role = sim::BodyRole::rival;
     r.behavior = k % 3;
     r.box = {{{-45.0 + 7 * k, k % 2 ? 1.75 : -1.75}, k % 2 ? std::numbers::pi : 0.0}, 4.5, 1.8};
+    r.perceived = k % 3 == 0;  // some ringed
     snap.vehicles.push_back(r);
   }
   for (int k = 0; k < 50; ++k)
@@ -64,7 +66,9 @@ render::FrameOptions options() {
   render::FrameOptions o;
   o.overlays = render::parse_overlays("rays,route,dcs");
   o.ego_action = "edge";
-  for (int k = 1; k <= 4; ++k) o.badges.push_back({k, "stop", "at-inside-yes-normal-no 0.61"});
+  // A DC per rival (15): the badge choice and placement run over all of them.
+  for (int k = 1; k <= 15; ++k)
+    o.badges.push_back({k, k % 3 ? "go" : "stop", "rv=at .62 blk=yes .81 los=no .55", k == 7});
   return o;
 }
 
