@@ -166,7 +166,8 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
     const sim::OrientedBox ego_box = ego.footprint();
     world.set_pose(ego_id, ego_box.pose);
     traffic.step(t, dt, rng,
-                 {ego_id, ego_box, ego.speed(), ego.center_s(), ego.released() && ego.front_s() > ego.stop_line_s()});
+                 {ego_id, ego_box, ego.speed(), ego.center_s(), ego.released() && ego.front_s() > ego.stop_line_s() &&
+                                                             ego.speed() >= sc.traffic.yield_ego_speed_mps});
 
     res.metrics.discomfort += std::abs(ego.accel()) * dt;
     double nearest = std::numeric_limits<double>::infinity();

@@ -63,6 +63,7 @@ struct TrafficSettings {
   double spawn_clearance_m = 3.0;  // free bumper-to-bumper space required around a spawn spot
   int spawn_attempts = 200;        // random tries per rival at episode start
   double lookahead_m = 80;         // how far along its path a rival looks for obstacles
+  double yield_ego_speed_mps = 0;  // rivals yield to an ego past the stop line moving at least this fast (0: also standing)
 };
 
 struct PerceptionSettings {

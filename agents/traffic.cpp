@@ -1,6 +1,8 @@
 // Rival traffic (see traffic.h).
 #include "agents/traffic.h"
 
+#include "agents/perception.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,19 +48,41 @@ bool Traffic::in_corridor(int route, const sim::OrientedBox& box) const {
 
 void Traffic::set_ego_path(const sim::Polyline& route, double length, double width, double from_s) {
   constexpr double step = 0.1;  // m: computed once per episode
+  const double cos_along = std::cos(scenario_->ego.follow_heading_deg * 3.14159265358979 / 180.0);
   conflicts_.assign(routes_.size(), {});
   for (std::size_t i = 0; i < routes_.size(); ++i) {
+    Conflict& c = conflicts_[i];
+    const auto& path = routes_[i];
     for (double s = std::max(0.0, from_s); s <= route.length(); s += step) {
       sim::OrientedBox b;
       b.pose = route.pose_at(s);
       b.length = length;
       b.width = width;
-      if (in_corridor(static_cast<int>(i), b)) {
-        conflicts_[i] = {true, s, b};
+      const bool in = in_corridor(static_cast<int>(i), b);
+      if (!in && !c.any) continue;
+      const double s_o = path.project(b.pose.p);
+      const sim::Pose2 q = path.pose_at(s_o);
+      // Left the corridor, or driving along it: cleared (car following from here).
+      if (!in || (c.any && std::cos(b.pose.yaw - q.yaw) >= cos_along)) {
+        c.ego_out = s;
         break;
       }
+      const double near = s_o - half_extent(b, q.forward());
+      c.rival_s = c.any ? std::min(c.rival_s, near) : near;
+      c.any = true;
+      c.ego_out = route.length();
     }
+    // Give way before entering the junction box, never inside it (where a
+    // waiting rival would stand in front of the ego).
+    const JunctionSpan span = junction_span(path, scenario_->junction, scenario_->traffic.rival_length_m,
+                                            scenario_->traffic.rival_width_m);
+    if (c.any && span.crosses) c.rival_s = std::min(c.rival_s, span.enter + 0.5 * scenario_->traffic.rival_length_m);
   }
+}
+
+std::pair<double, double> Traffic::conflict_zone(int route) const {
+  if (route < 0 || route >= static_cast<int>(conflicts_.size()) || !conflicts_[route].any) return {-1, -1};
+  return {conflicts_[route].ego_out, conflicts_[route].rival_s};
 }
 
 int Traffic::pick_route(Rng& rng) const {
@@ -181,12 +205,13 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
     if (ego.id >= 0) {
       Leader l = in_path(r, ego);
       // Not in the corridor yet but pulling out towards it: yield if it can still stop.
-      if (!l.present && ego.pulling_out && r.route < static_cast<int>(conflicts_.size())) {
+      // Pulling out, or standing in this rival's corridor: keep clear of the ego's whole swept zone.
+      if ((ego.pulling_out || l.present) && r.route < static_cast<int>(conflicts_.size())) {
         const Conflict& c = conflicts_[r.route];
-        if (c.any && ego.route_s < c.ego_s) {
-          const Leader v = in_path(r, {ego.id, c.box, 0.0});
-          if (v.present && r.speed * r.speed <= 2.0 * behavior_.max_braking_mps2 * v.gap) l = v;
-        }
+        const double gap = c.rival_s - (r.s + 0.5 * r.box.length);
+        if (c.any && ego.route_s < c.ego_out && gap > 0 && gap <= scenario_->traffic.lookahead_m &&
+            r.speed * r.speed <= 2.0 * behavior_.max_braking_mps2 * gap && (!l.present || gap < l.gap))
+          l = {true, gap, 0.0};
       }
       if (l.present) obstacles.push_back({ego.id, l});
     }

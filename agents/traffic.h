@@ -47,12 +47,14 @@ class Traffic {
   Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int count, sim::World& world);
 
   // The ego's route (centre line) and footprint size, from `from_s` on
-  // (past the stop line): for every rival route, the first ego position
-  // whose footprint enters that route's corridor (the conflict point). A
-  // rival yields to an ego that is pulling out and has not reached its
-  // conflict point yet, as to a standing car there, if it can still stop
-  // before it with max_braking_mps2; else it carries on (and reacts to the
-  // ego's footprint only once it is in its corridor).
+  // (past the stop line): for every rival route, the stretch of that
+  // route's corridor the ego's footprint sweeps while crossing or joining it
+  // (the conflict zone). A rival yields to an ego that is pulling out
+  // (Obstacle::pulling_out) and has not cleared the zone yet, as to a
+  // standing car at the zone's near edge (at the latest where it would enter
+  // the junction box), if it can still stop before it
+  // with max_braking_mps2; else it carries on (and reacts to the ego's
+  // footprint only once it is in its corridor).
   void set_ego_path(const sim::Polyline& route, double length, double width, double from_s);
 
   // Places up to `count` rivals at random free spots (free of `ego` and the
@@ -63,6 +65,10 @@ class Traffic {
   void step(double t, double dt, Rng& rng, const Obstacle& ego);
 
   const std::vector<Rival>& rivals() const { return rivals_; }
+  // The conflict zone of rival route `route` with the ego's path (set_ego_path):
+  // {ego centre arc length from which the ego has cleared it, arc length of the
+  // zone's near edge on the rival route}; {-1, -1} when the paths never meet.
+  std::pair<double, double> conflict_zone(int route) const;
   const std::vector<sim::Polyline>& routes() const { return routes_; }
   int pending() const { return pending_; }  // rivals waiting for a free entry
 
@@ -73,10 +79,12 @@ class Traffic {
  private:
   sim::OrientedBox box_at(int route, double s) const;
   bool in_corridor(int route, const sim::OrientedBox& box) const;
+  // Where the ego's swept path meets a rival route's corridor.
   struct Conflict {
     bool any = false;
-    double ego_s = 0;       // ego centre arc length where its footprint first enters the corridor
-    sim::OrientedBox box;   // the ego's footprint there
+    double ego_out = 0;     // ego centre arc length from which it has cleared the corridor
+                            // (left it, or runs along it: then car following takes over)
+    double rival_s = 0;     // arc length on the rival route of the swept footprints' nearest edge
   };
   std::vector<Conflict> conflicts_;
   int pick_route(Rng& rng) const;

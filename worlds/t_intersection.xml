@@ -84,7 +84,8 @@
   </environments>
 
   <traffic radius_m="100" rival_length_m="4.5" rival_width_m="1.8" rival_height_m="1.5"
-           spawn_clearance_m="3" spawn_attempts="200" lookahead_m="80"/>
+           spawn_clearance_m="3" spawn_attempts="200" lookahead_m="80"
+           yield_ego_speed_mps="0"/>
 
   <perception at_distance_m="10" ego_at_distance_m="1.5" blocking_width_m="2" blocking_length_m="5"
               blocking_speed_gain_s="1" cautious_max_kmh="15" aggressive_min_kmh="30"

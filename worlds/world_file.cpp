@@ -279,6 +279,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       t.spawn_clearance_m = e.nonneg("spawn_clearance_m", t.spawn_clearance_m);
       t.spawn_attempts = static_cast<int>(e.num("spawn_attempts", t.spawn_attempts, 1, 1e6));
       t.lookahead_m = e.length("lookahead_m", t.lookahead_m);
+      t.yield_ego_speed_mps = e.nonneg("yield_ego_speed_mps", t.yield_ego_speed_mps);
       e.finish();
     } else if (n == "perception") {
       auto& p = sc.perception;
