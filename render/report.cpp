@@ -297,8 +297,8 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
         images.push_back(image);
       }
       ContactSheetOptions cs;
-      cs.columns = static_cast<int>(std::min<std::size_t>(images.size(), 3));
-      cs.thumb_width = 360;
+      cs.columns = static_cast<int>(std::min<std::size_t>(images.size(), 2));
+      cs.thumb_width = images.front().width;
       const std::string name = "episode_" + method + ".png";
       write_png(files_dir / name, contact_sheet(images, captions, cs));
       written.push_back(files_dir / name);

@@ -42,8 +42,10 @@ render::EpisodeSnapshots snapshots_of(std::shared_ptr<const agents::Scenario> sc
     const auto pomdp = planner::load_model_pomdp(model_file.string());
     const auto policy = planner::solve_qmdp(pomdp);
     render::FrameOptions o;
-    o.width = 960;
-    o.height = 540;
+    // Native size in the contact sheet (no down-scaling), so text stays legible.
+    o.width = 640;
+    o.height = 360;
+    o.text_scale = 1;
     o.overlays = render::parse_overlays("route,dcs");
     experiment::FrameCapture capture({}, 2.0, o);
     agents::run_episode(*scenario, agents::select_environment(*scenario, env), seed, pomdp, policy, {}, &capture);
