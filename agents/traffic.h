@@ -75,6 +75,9 @@ class Traffic {
   // The first obstacle in `r`'s corridor ahead (nearest gap), or nothing;
   // exposed for tests.
   Leader in_path(const Rival& r, const Obstacle& o) const;
+  // Adds a rival on route index `route` at arc length s (body centre) with
+  // the given speed and desired speed; exposed for tests and hand-made scenes.
+  void add_rival(int route, double s, double speed, double desired);
 
  private:
   sim::OrientedBox box_at(int route, double s) const;
@@ -89,7 +92,6 @@ class Traffic {
   std::vector<Conflict> conflicts_;
   int pick_route(Rng& rng) const;
   bool spot_free(const sim::OrientedBox& box, const Obstacle& ego, double clearance) const;
-  void add_rival(int route, double s, double speed, double desired);
 
   const Scenario* scenario_;
   BehaviorPreset behavior_;

@@ -43,3 +43,4 @@ TEST_CASE("seed ranges") {
   for (const char* bad : {"", "3..1", "a..b", "1,,2", "-1", "1..", "0..5x"})
     CHECK_THROWS_WITH_AS(agents::parse_seed_range(bad), doctest::Contains("bad seed range"), std::invalid_argument);
 }
+
