@@ -1,4 +1,5 @@
 // .alpha writer (pomdp-solve's policy format), one vector per action.
+#include "planner/atomic_file.h"
 #include "planner/alpha_file.h"
 
 #include <cstdio>
@@ -24,17 +25,7 @@ std::string alpha_to_text(const QmdpPolicy& policy) {
 }
 
 void write_alpha_file(const std::string& path, const QmdpPolicy& policy) {
-  const std::string text = alpha_to_text(policy);
-  std::filesystem::path tmp(path);
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomic(path, alpha_to_text(policy));
 }
 
 }  // namespace efsim::planner

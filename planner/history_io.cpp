@@ -1,4 +1,5 @@
 // Text I/O of episode histories (format documented in history_io.h).
+#include "planner/atomic_file.h"
 #include "planner/history_io.h"
 
 #include <algorithm>
@@ -58,16 +59,7 @@ void write_histories(std::ostream& out, std::span<const EpisodeHistory> historie
 void write_histories(const std::filesystem::path& path, std::span<const EpisodeHistory> histories) {
   std::ostringstream text;
   write_histories(text, histories);  // validate everything before touching the disk
-  auto tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
-    out << text.str();
-    out.flush();
-    if (!out) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomic(path, text.str());
 }
 
 std::vector<EpisodeHistory> read_histories(std::istream& in, const std::string& name) {

@@ -4,6 +4,7 @@
 // The StopUncontrolledParams are (de)serialized here field by field (planner-core
 // had no JSON for them when this was written); missing keys keep the SPEC
 // default, unknown keys are an error.
+#include "planner/atomic_file.h"
 #include "planner/model_file.h"
 
 #include <algorithm>
@@ -360,16 +361,7 @@ ModelFile model_from_json_text(const std::string& text, const std::string& name)
 }
 
 void save_model(const std::string& path, const ModelFile& model) {
-  const std::string text = model_to_json_text(model);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(tmp + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomic(path, model_to_json_text(model));
 }
 
 ModelFile load_model(const std::string& path) {

@@ -2,6 +2,7 @@
 // token of its own, '#' starts a comment), keeps each token's line for error
 // messages, fills dense T and O tables (so later entries simply overwrite
 // earlier ones), keeps the R entries as given and reduces them at the end.
+#include "planner/atomic_file.h"
 #include "planner/pomdp_file.h"
 
 #include <charconv>
@@ -578,18 +579,7 @@ std::string pomdp_to_text(const Pomdp& p) {
 }
 
 void write_pomdp_file(const std::string& path, const Pomdp& pomdp) {
-  const std::string text = pomdp_to_text(pomdp);
-  const std::filesystem::path target(path);
-  std::filesystem::path tmp = target;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, target);
+  write_file_atomic(path, pomdp_to_text(pomdp));
 }
 
 }  // namespace efsim::planner

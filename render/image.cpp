@@ -1,5 +1,6 @@
 // Image value type, PNG I/O via libpng's simplified API (no setjmp/longjmp
 // across C++ frames), and the contact sheet.
+#include "planner/atomic_file.h"
 #include "render/image.h"
 
 #include <png.h>
@@ -8,7 +9,6 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <random>
 #include <stdexcept>
 
 #include "render/text.h"
@@ -117,17 +117,6 @@ Image Image::from_bottom_up(const std::uint8_t* src, int w, int h) {
   return out;
 }
 
-namespace {
-
-// A sibling temporary name, unique enough for concurrent writers of one folder.
-std::filesystem::path temp_sibling(const std::filesystem::path& path) {
-  std::random_device rd;
-  auto tmp = path;
-  tmp += ".tmp" + std::to_string(rd());
-  return tmp;
-}
-
-}  // namespace
 
 void write_png(const std::filesystem::path& path, const Image& image, bool fast) {
   if (image.width <= 0 || image.height <= 0)
@@ -139,7 +128,7 @@ void write_png(const std::filesystem::path& path, const Image& image, bool fast)
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
   if (fast) png.flags |= PNG_IMAGE_FLAG_FAST;
-  const auto tmp = temp_sibling(path);
+  const auto tmp = planner::temporary_sibling(path);
   const int ok = png_image_write_to_file(&png, tmp.c_str(), 0, image.rgba.data(),
                                          image.width * 4, nullptr);
   if (!ok) {
@@ -172,20 +161,7 @@ Image read_png(const std::filesystem::path& path) {
 }
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = temp_sibling(path);
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error(path.string() + ": write failed");
-    }
-  }
-  std::filesystem::rename(tmp, path);
+  planner::write_file_atomic(path, text);
 }
 
 Image contact_sheet(const std::vector<Image>& frames, const std::vector<std::string>& captions,

@@ -1,6 +1,6 @@
 #include "tools/experiment/files.h"
 
-#include <unistd.h>
+#include "planner/atomic_file.h"
 
 #include <cstdio>
 #include <fstream>
@@ -30,25 +30,9 @@ std::string read_file(const std::filesystem::path& path) {
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view data) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const auto tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path.string() + ": cannot write");
-    out.write(data.data(), static_cast<std::streamsize>(data.size()));
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error(path.string() + ": write failed");
-    }
-  }
-  std::filesystem::rename(tmp, path);
+  planner::write_file_atomic(path, data);
 }
 
-void remove_stale_temporaries(const std::filesystem::path& dir) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) return;
-  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) std::filesystem::remove(e.path(), ec);
-}
+void remove_stale_temporaries(const std::filesystem::path& dir) { planner::remove_stale_temporaries(dir); }
 
 }  // namespace efsim::experiment
