@@ -1,5 +1,6 @@
 // Episode files (see episode_io.h).
 #include "agents/episode_io.h"
+#include "planner/atomic_file.h"
 
 #include <charconv>
 #include <cmath>
@@ -53,16 +54,7 @@ std::vector<std::uint64_t> parse_seed_range(const std::string& text) {
 }
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
-  auto tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path.string() + ": cannot write");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(path.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
+  planner::write_file_atomic(path, text);
 }
 
 std::string episode_json(const EpisodeResult& r, const std::string& world, const std::string& model,

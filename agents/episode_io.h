@@ -16,7 +16,8 @@ namespace efsim::agents {
 // "bad seed range '...'" for anything else (empty, B < A, negative, junk).
 std::vector<std::uint64_t> parse_seed_range(const std::string& text);
 
-// Writes `text` to `path` via a temporary file in the same folder + rename.
+// Writes `text` to `path` via a temporary file in the same folder + rename
+// (planner::write_file_atomic).
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
 // {"world":..,"env":..,"seed":..,"model":..,"policy":..,"outcome":..,
