@@ -36,6 +36,24 @@ TEST_CASE("generate: --jobs 1 and --jobs 2 give identical metrics and histories"
   CHECK(read_text(a / "yes-low-aggressive.hist").rfind("efsim-histories 1\n", 0) == 0);
 }
 
+TEST_CASE("generate resumes: finished environments are reused, the output is the same") {
+  TempDir a, b;
+  const std::string args = "generate " + kW + " --env no-med-normal,yes-low-aggressive --seeds 0..3 --jobs 2";
+  REQUIRE(run_efsim(args + " --out '" + a.path.string() + "'").status == 0);
+  // A run "killed" after its first environment: only that environment's files.
+  REQUIRE(run_efsim("generate " + kW + " --env no-med-normal --seeds 0..3 --out '" + b.path.string() + "'").status == 0);
+  std::filesystem::remove(b / "metrics.csv");
+  const auto resumed = run_efsim(args + " --out '" + b.path.string() + "'");
+  REQUIRE(resumed.status == 0);
+  CHECK(resumed.err.find("generate: 4 episodes reused from an earlier run") != std::string::npos);
+  CHECK(read_text(a / "metrics.csv") == read_text(b / "metrics.csv"));
+  CHECK(read_text(a / "yes-low-aggressive.hist") == read_text(b / "yes-low-aggressive.hist"));
+  // Other seeds are other content: nothing is reused.
+  const auto other = run_efsim("generate " + kW + " --env no-med-normal --seeds 0..4 --out '" + b.path.string() + "'");
+  REQUIRE(other.status == 0);
+  CHECK(other.err.find("reused") == std::string::npos);
+}
+
 TEST_CASE("bad input: seed range, environment, world file -> exit 1 with one line") {
   TempDir d;
   const auto r = run_efsim("generate " + kW + " --seeds 5..1 --out '" + d.path.string() + "'");

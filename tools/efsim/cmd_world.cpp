@@ -16,7 +16,9 @@
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
+#include "planner/atomic_file.h"
 #include "tools/efsim/commands.h"
+#include "tools/experiment/files.h"
 #include "worlds/world_file.h"
 
 namespace efsim::cli {
@@ -88,45 +90,74 @@ void generate_command(const GenerateArgs& a) {
   std::vector<agents::EnvSelection> selections;
   for (const auto& e : envs) selections.push_back(agents::select_environment(scenario, e));
 
+  // Resumable, one environment at a time: each finished environment leaves
+  // OUT/<env>.hist and OUT/.generate/<env>-<key>.csv (its metrics rows), keyed
+  // by what the episodes depend on; a rerun skips environments whose pair is
+  // there. metrics.csv is assembled from the rows at the end.
+  const std::filesystem::path dir(a.out);
+  const std::filesystem::path parts = dir / ".generate";
+  std::filesystem::create_directories(parts);
+  planner::remove_stale_temporaries(dir);
+  planner::remove_stale_temporaries(parts);
+  std::string seeds_key;
+  for (auto s : seeds) seeds_key += std::to_string(s) + ",";
+  const std::string run_key = std::string(EFSIM_VERSION) + "\n" + experiment::read_file(a.world) + "\n" +
+                              (a.model.empty() ? std::string("prior") : experiment::read_file(a.model)) + "\n" +
+                              a.policy + "\n" + seeds_key;
   const long total = static_cast<long>(envs.size() * seeds.size());
-  std::vector<agents::EpisodeResult> results(total);
-  std::vector<std::string> errors(total);
   const int jobs = a.jobs > 0 ? a.jobs : omp_get_num_procs();
   const bool progress = isatty(STDERR_FILENO);
   std::atomic<long> done{0};
   agents::EpisodeOptions opt;
   opt.policy = policy;
+  std::string rows;
+  std::size_t goals = 0, collisions = 0, reused = 0;
+  for (std::size_t k = 0; k < envs.size(); ++k) {
+    const auto part = parts / (envs[k] + "-" + experiment::content_hash(run_key + envs[k]) + ".csv");
+    const auto hist_path = planner::histories_path(dir, envs[k]);
+    if (std::filesystem::exists(part) && std::filesystem::exists(hist_path)) {
+      const std::string text = experiment::read_file(part);
+      rows += text;
+      for (std::size_t at = text.find(",goal,"); at != std::string::npos; at = text.find(",goal,", at + 1)) ++goals;
+      for (std::size_t at = text.find(",collision,"); at != std::string::npos; at = text.find(",collision,", at + 1))
+        ++collisions;
+      reused += seeds.size();
+      done += static_cast<long>(seeds.size());
+      continue;
+    }
+    const long n_seeds = static_cast<long>(seeds.size());
+    std::vector<agents::EpisodeResult> results(seeds.size());
+    std::vector<std::string> errors(seeds.size());
 #pragma omp parallel for schedule(dynamic) num_threads(jobs)
-  for (long i = 0; i < total; ++i) {
-    const auto& env = selections[i / seeds.size()];
-    try {
-      results[i] = agents::run_episode(scenario, env, seeds[i % seeds.size()], model->pomdp, model->policy, opt);
-    } catch (const std::exception& e) {
-      errors[i] = e.what();
-    }
-    const long n = ++done;
-    if (progress && (n % 10 == 0 || n == total)) {
+    for (long i = 0; i < n_seeds; ++i) {
+      try {
+        results[i] = agents::run_episode(scenario, selections[k], seeds[i], model->pomdp, model->policy, opt);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+      const long n = ++done;
+      if (progress && (n % 10 == 0 || n == total)) {
 #pragma omp critical(efsim_progress)
-      std::fprintf(stderr, "\rgenerate: %ld/%ld episodes", n, total);
+        std::fprintf(stderr, "\rgenerate: %ld/%ld episodes", n, total);
+      }
     }
+    for (const auto& e : errors)
+      if (!e.empty()) throw std::runtime_error(e);
+    std::vector<planner::EpisodeHistory> hist;
+    std::string env_rows;
+    for (const auto& r : results) {
+      hist.push_back(r.history);
+      env_rows += agents::metrics_csv_row(r);
+      goals += r.outcome == agents::Outcome::goal;
+      collisions += r.outcome == agents::Outcome::collision;
+    }
+    planner::write_histories(hist_path, hist);
+    agents::write_file_atomic(part, env_rows);  // last: marks the environment done
+    rows += env_rows;
   }
   if (progress) std::fprintf(stderr, "\n");
-  for (const auto& e : errors)
-    if (!e.empty()) throw std::runtime_error(e);
-
-  std::filesystem::create_directories(a.out);
-  const std::filesystem::path dir(a.out);
-  std::size_t goals = 0, collisions = 0;
-  for (std::size_t k = 0; k < envs.size(); ++k) {
-    std::vector<planner::EpisodeHistory> hist;
-    for (std::size_t j = 0; j < seeds.size(); ++j) hist.push_back(results[k * seeds.size() + j].history);
-    planner::write_histories(planner::histories_path(dir, envs[k]), hist);
-  }
-  for (const auto& r : results) {
-    goals += r.outcome == agents::Outcome::goal;
-    collisions += r.outcome == agents::Outcome::collision;
-  }
-  agents::write_file_atomic(dir / "metrics.csv", agents::metrics_csv(results));
+  if (reused) std::fprintf(stderr, "generate: %zu episodes reused from an earlier run in %s\n", reused, a.out.c_str());
+  agents::write_file_atomic(dir / "metrics.csv", agents::metrics_csv_header() + rows);
   std::printf("generated %ld episodes (%zu environments x %zu seeds, %s, model %s): %zu goal, %zu collision -> %s\n",
               total, envs.size(), seeds.size(), agents::ego_policy_name(policy), model->label.c_str(), goals,
               collisions, a.out.c_str());
