@@ -235,19 +235,27 @@ std::string model_to_json_text(const ModelFile& model) {
   return out;
 }
 
-ModelFile model_from_json_text(const std::string& text, const std::string& name) {
-  json j;
+namespace {
+
+// Parses JSON, turning nlohmann's byte offset (1-based, the byte that
+// failed) into "NAME:LINE: malformed JSON: syntax error ...".
+json parse_json_text(const std::string& text, const std::string& name) {
   try {
-    j = json::parse(text);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
-    // nlohmann reports a byte offset (1-based, the byte that failed): turn it into a line.
     const std::size_t upto = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
     const auto line = 1 + std::count(text.begin(), text.begin() + upto, '\n');
-    std::string what = e.what();
+    const std::string what = e.what();
     const auto pos = what.find("syntax error");
     throw std::runtime_error(name + ":" + std::to_string(line) + ": malformed JSON: " +
                              (pos == std::string::npos ? what : what.substr(pos)));
   }
+}
+
+}  // namespace
+
+ModelFile model_from_json_text(const std::string& text, const std::string& name) {
+  const json j = parse_json_text(text, name);
   Reader r(name);
   if (!j.is_object()) r.fail("model", "want a JSON object");
   static const std::set<std::string> common{"format", "version", "kind", "env", "coordinates", "params"};
@@ -377,15 +385,7 @@ StopUncontrolledParams load_params_file(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const std::size_t upto = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    const auto line = 1 + std::count(text.begin(), text.begin() + upto, '\n');
-    throw std::runtime_error(path + ":" + std::to_string(line) + ": malformed JSON");
-  }
+  const json j = parse_json_text(ss.str(), path);
   return Reader(path).params(j);
 }
 

@@ -22,28 +22,6 @@ namespace {
 
 using planner::Pomdp;
 
-// A StopUncontrolledParams JSON file; JSON syntax errors become FILE:LINE.
-planner::StopUncontrolledParams read_params(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    int line = 1;
-    for (std::size_t i = 0; i < text.size() && i + 1 < e.byte; ++i) line += text[i] == '\n';
-    throw std::runtime_error(path + ":" + std::to_string(line) + ": malformed JSON: " + e.what());
-  }
-  try {
-    return j.get<planner::StopUncontrolledParams>();
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
-}
-
 std::size_t nonzeros(const std::vector<planner::SparseRows>& m) {
   std::size_t n = 0;
   for (const auto& rows : m) n += rows.entries.size();
@@ -75,7 +53,7 @@ void add_export(CLI::App& group) {
   cmd->callback([o] {
     Pomdp m;
     if (!o->model.empty()) m = planner::load_model_pomdp(o->model);
-    else if (!o->params.empty()) m = planner::make_stop_uncontrolled(read_params(o->params));
+    else if (!o->params.empty()) m = planner::make_stop_uncontrolled(planner::load_params_file(o->params));
     else m = planner::make_stop_uncontrolled();
     planner::write_pomdp_file(o->out, m);
     std::cerr << "wrote " << o->out << " (" << m.num_states() << " states, " << m.num_actions()
