@@ -31,7 +31,7 @@ namespace {
 // The shipped protocol: ./worlds/table1.xml when run from a checkout, else
 // the source tree this binary was built from, else the installed copy.
 std::string default_config() {
-  for (const std::string p : {std::string("worlds/table1.xml"), std::string(EFSIM_SOURCE_DIR) + "/worlds/table1.xml",
+  for (const std::string& p : {std::string("worlds/table1.xml"), std::string(EFSIM_SOURCE_DIR) + "/worlds/table1.xml",
                               std::string(EFSIM_DATA_DIR) + "/table1.xml"})
     if (fs::exists(p)) return p;
   return "worlds/table1.xml";  // absent: the loader's error names it
