@@ -150,7 +150,7 @@ sim::OrientedBox read_box(Elem& e) {
 agents::RouteDesc read_route(Elem& e, const std::string& file, double arc_step) {
   agents::RouteDesc r;
   r.id = e.text("id", "", true);
-  r.width = e.length("width", 3.5);
+  r.width = e.length("width", r.width);  // RouteDesc's documented default (2.8)
   for (const auto* c : e.children({"point", "arc"})) {
     Elem p(c, file);
     const Vec2 q{p.num("x", 0, -kInf, kInf, false, true), p.num("y", 0, -kInf, kInf, false, true)};

@@ -55,6 +55,7 @@ TEST_CASE("a minimal world loads with the documented defaults") {
   CHECK(sc.episode.dt_s == doctest::Approx(0.05));
   CHECK(sc.perception.sensor_range_m == doctest::Approx(50));
   CHECK(sc.rival_routes[0].weight == doctest::Approx(0.5));
+  CHECK(sc.rival_routes[0].width == doctest::Approx(2.8));  // worlds/README.md: route width (2.8)
 }
 
 TEST_CASE("bad world files name file, line, element and attribute") {
