@@ -109,11 +109,13 @@ class Elem {
     return out;
   }
 
-  // Rejects every attribute no reader asked for.
-  void finish() const {
+  // Rejects every attribute no reader asked for and, for a leaf element
+  // (one whose children nobody reads), every child element.
+  void finish(bool leaf = true) const {
     for (const auto* a = e_->FirstAttribute(); a; a = a->Next())
       if (!used_.count(a->Name()))
         fail(std::string("unknown attribute '") + a->Name() + "' on " + tag());
+    if (leaf) children({});
   }
 
   // Children, rejecting any element whose name is not in `allowed`.
@@ -196,7 +198,7 @@ void read_behavior(Elem& e, agents::BehaviorPreset& b) {
 void read_world(Elem& root, const std::string& file, Scenario& sc) {
   sc.name = root.text("name", "world");
   root.num("version", 1, 1, 1);
-  root.finish();
+  root.finish(false);
   sc.visibilities.clear();
   bool have_junction = false, have_stop = false;
   for (const auto* c : root.children({"lanes", "junction", "stop_line", "routes", "occluders", "environments",
@@ -204,7 +206,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
     Elem e(c, file);
     const std::string n = c->Name();
     if (n == "lanes") {
-      e.finish();
+      e.finish(false);
       for (const auto* l : e.children({"lane"})) {
         Elem le(l, file);
         agents::LaneDesc lane;
@@ -227,7 +229,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       have_stop = true;
     } else if (n == "routes") {
       const double arc_step = e.length("arc_step", 0.5);
-      e.finish();
+      e.finish(false);
       for (const auto* r : e.children({"route"})) {
         Elem re(r, file);
         const std::string role = re.text("role", "rival");
@@ -235,12 +237,12 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         const double weight = re.prob("weight", 1.0);
         auto route = read_route(re, file, arc_step);
         route.weight = weight;
-        re.finish();
+        re.finish(false);
         (role == "ego" ? sc.ego_routes : sc.rival_routes).push_back(std::move(route));
       }
     } else if (n == "occluders") {
       const std::string vis = e.text("visibility", "no");
-      e.finish();
+      e.finish(false);
       for (const auto* o : e.children({"building", "parked_car"})) {
         Elem oe(o, file);
         agents::OccluderDesc d;
@@ -252,7 +254,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         sc.occluders.push_back(d);
       }
     } else if (n == "environments") {
-      e.finish();
+      e.finish(false);
       for (const auto* x : e.children({"visibility", "density", "behavior"})) {
         Elem xe(x, file);
         const std::string xn = x->Name();

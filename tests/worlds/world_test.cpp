@@ -67,6 +67,9 @@ TEST_CASE("bad world files name file, line, element and attribute") {
     return error_of(s);
   };
   CHECK(with("<junction", "<bogus/><junction").find("w.xml:2: unknown element <bogus> in <world>") == 0);
+  // Children of leaf elements are not silently ignored either.
+  CHECK(with("width=\"7\"/>", "width=\"7\"><bogus/></junction>").find("w.xml:2: unknown element <bogus> in <junction>") == 0);
+  CHECK(with("<point x=\"-50\" y=\"-1.75\"/>", "<point x=\"-50\" y=\"-1.75\"><arc/></point>").find("w.xml:5: unknown element <arc> in <point>") == 0);
   CHECK(with("length=\"7\"", "length=\"7\" colour=\"red\"").find("w.xml:2: unknown attribute 'colour' on <junction>") == 0);
   CHECK(with("length=\"7\"", "length=\"-7\"").find("w.xml:2: <junction> attribute 'length': must be > 0, got -7") == 0);
   CHECK(with("weight=\"0.5\"", "weight=\"1.5\"").find("w.xml:5: <route> attribute 'weight': must be a probability in [0,1], got 1.5") == 0);
