@@ -82,6 +82,12 @@ class Elem {
     }
     return x;
   }
+  // A whole number in [lo, hi] ("5.5 vehicles" is an error, not 5).
+  int integer(const char* name, int def, double lo, double hi, bool required = false) {
+    const double x = num(name, def, lo, hi, false, required);
+    if (x != std::floor(x)) fail(tag() + " attribute '" + name + "': must be an integer, got " + e_->Attribute(name));
+    return static_cast<int>(x);
+  }
   double length(const char* name, double def, bool required = false) {  // > 0
     return num(name, def, 0, kInf, true, required);
   }
@@ -263,7 +269,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         } else if (xn == "density") {
           agents::DensityPreset d;
           d.name = xe.text("name", "", true);
-          d.vehicles = static_cast<int>(xe.num("vehicles", 5, 0, 1000, false, true));
+          d.vehicles = xe.integer("vehicles", 5, 0, 1000, true);
           sc.densities.push_back(d);
         } else {
           agents::BehaviorPreset b;
@@ -279,7 +285,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       t.rival_width_m = e.length("rival_width_m", t.rival_width_m);
       t.rival_height_m = e.length("rival_height_m", t.rival_height_m);
       t.spawn_clearance_m = e.nonneg("spawn_clearance_m", t.spawn_clearance_m);
-      t.spawn_attempts = static_cast<int>(e.num("spawn_attempts", t.spawn_attempts, 1, 1e6));
+      t.spawn_attempts = e.integer("spawn_attempts", t.spawn_attempts, 1, 1e6);
       t.lookahead_m = e.length("lookahead_m", t.lookahead_m);
       t.yield_ego_speed_mps = e.nonneg("yield_ego_speed_mps", t.yield_ego_speed_mps);
       e.finish();

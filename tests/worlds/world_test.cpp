@@ -76,6 +76,7 @@ TEST_CASE("bad world files name file, line, element and attribute") {
   CHECK(with("<point x=\"-50\" y=\"-1.75\"/><point x=\"50\" y=\"-1.75\"/>", "").find("w.xml:5: <route id='r'>: empty route") == 0);
   CHECK(with("x1=\"0\"", "x1=\"nan\"").find("w.xml:3: <stop_line> attribute 'x1': NaN is not allowed") == 0);
   CHECK(with("x1=\"0\"", "x1=\"abc\"").find("not a number 'abc'") != std::string::npos);
+  CHECK(with("vehicles=\"5\"", "vehicles=\"5.5\"").find("w.xml:6: <density> attribute 'vehicles': must be an integer, got 5.5") == 0);
 }
 
 TEST_CASE("unknown environments are rejected naming the bad part") {
