@@ -55,7 +55,7 @@ sim::StaticScene static_scene(const Scenario& sc, const std::string& visibility)
 namespace {
 
 // Arc length at which the route crosses the stop line segment.
-double stop_line_s(const sim::Polyline& route, sim::Vec2 a, sim::Vec2 b) {
+double stop_line_s(const sim::Polyline& route, sim::Vec2 a, sim::Vec2 b, const Scenario& sc) {
   const auto& pts = route.points();
   const auto& cum = route.cumulative();
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
@@ -65,7 +65,8 @@ double stop_line_s(const sim::Polyline& route, sim::Vec2 a, sim::Vec2 b) {
     const double t = (q - p).cross(d) / den, u = (q - p).cross(r) / den;
     if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return cum[i] + t * r.norm();
   }
-  throw std::invalid_argument("ego route '" + std::string("route") + "' does not cross the stop line");
+  throw std::invalid_argument(sc.source + ": <ego> attribute 'route': ego route '" + sc.ego.route +
+                              "' does not cross the <stop_line>");
 }
 
 // The nearest rival ahead of the ego on its route, in its lane corridor and
@@ -108,7 +109,7 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
     if (o.visibility == env.visibility) world.add_occluder(o.box, o.height, o.role);
 
   const sim::Polyline route(sc.ego_route().points);
-  Ego ego(sc.ego, sc.modia.stop_hold_s, route, stop_line_s(route, sc.stop_line_a, sc.stop_line_b));
+  Ego ego(sc.ego, sc.modia.stop_hold_s, route, stop_line_s(route, sc.stop_line_a, sc.stop_line_b, sc));
   const int ego_id = world.add_vehicle(ego.footprint(), sc.ego.height_m, sim::BodyRole::ego);
   Traffic traffic(sc, env.behavior, env.density.vehicles, world);
   traffic.set_ego_path(route, sc.ego.length_m, sc.ego.width_m, ego.stop_line_s());

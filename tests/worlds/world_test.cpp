@@ -264,3 +264,15 @@ TEST_CASE("from the stop line a parked car hides a rival in no-* that is perceiv
   CHECK(perceived("yes", false, -20));       // open corners: seen, same place
   CHECK(perceived("no", false, -10));        // nearer the junction it is visible past the parked cars
 }
+
+TEST_CASE("an ego route that misses the stop line is an error naming the file and the route") {
+  std::string xml = kMinimal;
+  const std::string from = "x1=\"0\" y1=\"-6\" x2=\"3.5\"", to = "x1=\"10\" y1=\"-6\" x2=\"13.5\"";
+  xml.replace(xml.find(from), from.size(), to);
+  const auto sc = worlds::parse_world(xml, "m.xml");
+  const auto model = planner::make_stop_uncontrolled();
+  const auto policy = planner::solve_qmdp(model);
+  CHECK_THROWS_WITH_AS(agents::run_episode(sc, agents::select_environment(sc, "no-low-normal"), 0, model, policy),
+                       "m.xml: <ego> attribute 'route': ego route 'ego_left' does not cross the <stop_line>",
+                       std::invalid_argument);
+}
