@@ -5,6 +5,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -111,7 +112,9 @@ class Elem {
       if (comma == std::string::npos) fail(tag() + " attribute '" + name + "': want 'x,y x,y ...', got '" + tok + "'");
       out.push_back({parse_number(tok.substr(0, comma), name), parse_number(tok.substr(comma + 1), name)});
     }
-    if (out.size() < 2) fail(tag() + " attribute '" + name + "': empty route/lane (needs at least 2 points)");
+    const bool distinct = std::any_of(out.begin(), out.end(), [&](const Vec2& q) { return !(q == out[0]); });
+    if (out.size() < 2 || !distinct)
+      fail(tag() + " attribute '" + name + "': empty route/lane (needs at least 2 distinct points)");
     return out;
   }
 
@@ -183,7 +186,9 @@ agents::RouteDesc read_route(Elem& e, const std::string& file, double arc_step) 
     p.finish();
     r.points.push_back(q);
   }
-  if (r.points.size() < 2) e.fail("<route id='" + r.id + "'>: empty route (needs at least 2 points)");
+  // Repeated points collapse in sim::Polyline: count the distinct ones.
+  const bool distinct = std::any_of(r.points.begin(), r.points.end(), [&](const Vec2& q) { return !(q == r.points[0]); });
+  if (r.points.size() < 2 || !distinct) e.fail("<route id='" + r.id + "'>: empty route (needs at least 2 points)");
   return r;
 }
 

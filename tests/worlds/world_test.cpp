@@ -74,6 +74,7 @@ TEST_CASE("bad world files name file, line, element and attribute") {
   CHECK(with("length=\"7\"", "length=\"-7\"").find("w.xml:2: <junction> attribute 'length': must be > 0, got -7") == 0);
   CHECK(with("weight=\"0.5\"", "weight=\"1.5\"").find("w.xml:5: <route> attribute 'weight': must be a probability in [0,1], got 1.5") == 0);
   CHECK(with("<point x=\"-50\" y=\"-1.75\"/><point x=\"50\" y=\"-1.75\"/>", "").find("w.xml:5: <route id='r'>: empty route") == 0);
+  CHECK(with("<point x=\"50\" y=\"-1.75\"/></route>", "<point x=\"-50\" y=\"-1.75\"/></route>").find("w.xml:5: <route id='r'>: empty route") == 0);
   CHECK(with("x1=\"0\"", "x1=\"nan\"").find("w.xml:3: <stop_line> attribute 'x1': NaN is not allowed") == 0);
   CHECK(with("x1=\"0\"", "x1=\"abc\"").find("not a number 'abc'") != std::string::npos);
   CHECK(with("vehicles=\"5\"", "vehicles=\"5.5\"").find("w.xml:6: <density> attribute 'vehicles': must be an integer, got 5.5") == 0);
