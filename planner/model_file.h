@@ -41,7 +41,7 @@ struct ModelFile {
   TransitionCounts counts;
 
   // kind == filtered
-  std::string method;                // gaussian|nearest|inverse-distance|entire-pooled|entire-mean
+  std::string method;                // gaussian|nearest|inverse-distance|entire-pooled|entire-mean|explicit
   double sigma = 1;                  // gaussian only
   std::vector<double> lengthscales;  // gaussian only: 1 (global) or 3 (per axis), normalized units
   std::vector<SourceWeight> sources;

@@ -99,6 +99,25 @@ TEST_CASE("learning: filtered model files round-trip byte-identically") {
   CHECK(model_to_json_text(back) == text);
 }
 
+TEST_CASE("learning: every filter method's model file loads back (explicit included)") {
+  TransitionCounts c1, c2;
+  c1.add(0, 2, 1, 5);
+  c2.add(3, 0, 3, 2);
+  const std::vector<ModelFile> src{ModelFile::learned("no-low-normal", c1, 10),
+                                   ModelFile::learned("yes-high-normal", c2, 10)};
+  for (auto m : {FilterMethod::gaussian, FilterMethod::nearest, FilterMethod::inverse_distance,
+                 FilterMethod::entire_pooled, FilterMethod::entire_mean, FilterMethod::explicit_training}) {
+    CAPTURE(filter_method_name(m));
+    FilterOptions o;
+    o.method = m;
+    const auto r = experience_filter(src, "no-low-normal", o);
+    const std::string text = model_to_json_text(r.model);
+    const auto back = model_from_json_text(text, "f.json");
+    CHECK(back.method == filter_method_name(m));
+    CHECK(model_to_json_text(back) == text);
+  }
+}
+
 TEST_CASE("learning: bad learned model files are errors naming the line or the field") {
   const auto good = nlohmann::json::parse(model_to_json_text(small_learned()));
   CHECK(parse_error("{\n  \"kind\": \"learned\",\n  oops\n}").find("m.json:3: malformed JSON") == 0);
