@@ -43,6 +43,9 @@ std::vector<double> kernel_weights(std::span<const EnvPoint> sources, const EnvP
       for (double l : ls)
         if (!(l > 0) || !std::isfinite(l))
           throw std::invalid_argument("lengthscale: " + std::to_string(l) + " must be > 0");
+      // σ = 0 would make every weight 0 (0/0 below); model files also require σ > 0.
+      if (!(options.sigma > 0) || !std::isfinite(options.sigma))
+        throw std::invalid_argument("sigma: " + std::to_string(options.sigma) + " must be > 0");
       // Exponents relative to the largest: the nearest source never underflows
       // to 0, so tiny ℓ tends to nearest neighbour instead of 0/0.
       std::vector<double> e(n);

@@ -109,4 +109,8 @@ TEST_CASE("learning: filter input errors") {
   bad.lengthscales = {0};
   CHECK_THROWS_WITH_AS(experience_filter(three_sources(), "no-low-normal", bad),
                        doctest::Contains("lengthscale: 0"), std::invalid_argument);
+  FilterOptions zero_sigma;  // every weight would be 0 and the mixture 0/0
+  zero_sigma.sigma = 0;
+  CHECK_THROWS_WITH_AS(experience_filter(three_sources(), "no-low-normal", zero_sigma),
+                       doctest::Contains("sigma: 0"), std::invalid_argument);
 }
