@@ -164,13 +164,23 @@ class Parser {
     return v;
   }
 
+  // A run of digits as a number; too large is an error at its line (std::stoul
+  // would throw a bare "stoul").
+  unsigned long count(const Token& t) const {
+    unsigned long v = 0;
+    const auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
+    if (r.ec != std::errc() || r.ptr != t.text.data() + t.text.size())
+      fail(t.line, "number '" + t.text + "' is too large");
+    return v;
+  }
+
   // A name, index or '*' (-1) of the given kind.
   int element(Kind k, const Token& t) const {
     if (t.text == "*") return -1;
     const auto it = lookup_[k].find(t.text);
     if (it != lookup_[k].end()) return it->second;
     if (all_digits(t.text)) {
-      const unsigned long v = std::stoul(t.text);
+      const unsigned long v = count(t);
       if (v < names_[k].size()) return static_cast<int>(v);
       fail(t.line, std::string(kKindName[k]) + " index " + t.text + " out of range (" +
                        std::to_string(names_[k].size()) + " " + kKindPlural[k] + ")");
@@ -191,7 +201,7 @@ class Parser {
     if (ops.size() > 1 && all_digits(ops[0].text))
       fail(ops[1].line, std::string(kKindPlural[k]) + ": unexpected '" + ops[1].text + "' after the count");
     if (ops.size() == 1 && all_digits(ops[0].text)) {
-      const unsigned long n = std::stoul(ops[0].text);
+      const unsigned long n = count(ops[0]);
       if (n == 0) fail(ops[0].line, std::string(kKindPlural[k]) + ": count must be > 0");
       for (unsigned long i = 0; i < n; ++i) names_[k].push_back(std::to_string(i));
     } else {

@@ -135,6 +135,8 @@ TEST_CASE("core: malformed .pomdp input names the file and line") {
   CHECK(err("T: 0 : 0\n0.5\nT: 0 : 1 : 1 1\n" + okO) == "bad.pomdp:7: T: want 2 probabilities, got 1");
   CHECK(err("T: 0 : foo : 0 1\n") == "bad.pomdp:6: unknown state 'foo'");
   CHECK(err("T: 0 : 0 : 5 1\n") == "bad.pomdp:6: state index 5 out of range (2 states)");
+  CHECK(err("T: 0 : 0 : 99999999999999999999999 1\n") ==
+        "bad.pomdp:6: number '99999999999999999999999' is too large");
   CHECK(err("T: go : 0 : 0 1\n") == "bad.pomdp:6: unknown action 'go'");
   CHECK(err("start: 0.5 0.25 0.25\n") == "bad.pomdp:6: start: want 2 probabilities, got 3");
   CHECK(err("T: 0 : 0\n0.5 0.4\nT: 0 : 1 : 1 1\n" + okO) ==
