@@ -64,6 +64,8 @@ TEST_CASE("bad configs name file, line and field") {
         "c.xml:3: <evaluation>: attribute 'trials': -1 is out of range [1, 1e+06]");
   CHECK(load_error("<experiment><world file='w.xml'/><training prior_count='nan'/></experiment>") ==
         "c.xml:1: <training>: attribute 'prior_count': not a number: 'nan'");
+  CHECK(load_error("<experiment><world file='w.xml'/><training prior_count='0'/></experiment>") ==
+        "c.xml:1: <training>: attribute 'prior_count': must be > 0");
   CHECK(load_error("<experiment><world file='w.xml'/><training seeds='5..2'/></experiment>") ==
         "c.xml:1: <training>: attribute 'seeds': bad seed range '5..2': want A..B or A,B,C");
   CHECK(load_error("<experiment><world file='w.xml'/><evaluation efforts='3,18'/></experiment>") ==

@@ -171,6 +171,8 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
       c.training_envs = el.envs("environments", c.training_envs);
       c.training_seeds = el.seeds("seeds", c.training_seeds);
       c.prior_count = el.number("prior_count", c.prior_count, 0, 1e12);
+      // 0 passes the range but the posterior mean needs > 0 (it would fail only after training).
+      if (!(c.prior_count > 0)) el.fail("attribute 'prior_count': must be > 0");
     } else if (name == "evaluation") {
       Element el(e, file, {"holdout", "efforts", "trials", "first_seed"});
       // "all": every training environment in turn (resolved below, as
