@@ -92,4 +92,6 @@ TEST_CASE("seed lists") {
   CHECK(parse_seed_list("0..1,5") == std::vector<std::uint64_t>{0, 1, 5});
   CHECK_THROWS_WITH(parse_seed_list("a..b"), "bad seed range 'a..b': want A..B or A,B,C");
   CHECK_THROWS_WITH(parse_seed_list(""), "bad seed range '': want A..B or A,B,C");
+  CHECK(parse_seed_list("18446744073709551614..18446744073709551615") ==
+        std::vector<std::uint64_t>{18446744073709551614ull, 18446744073709551615ull});
 }

@@ -126,7 +126,10 @@ std::vector<std::uint64_t> parse_seed_list(const std::string& text) {
       if (!parse_u64(trim(part.substr(0, dots)), a) || !parse_u64(trim(part.substr(dots + 2)), b) || b < a ||
           b - a > 10'000'000)
         throw bad();
-      for (auto i = a; i <= b; ++i) out.push_back(i);
+      for (auto i = a;; ++i) {  // not `i <= b`: that never ends for b = UINT64_MAX
+        out.push_back(i);
+        if (i == b) break;
+      }
     }
   }
   return out;
