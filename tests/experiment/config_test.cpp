@@ -70,6 +70,11 @@ TEST_CASE("bad configs name file, line and field") {
         "c.xml:1: <training>: attribute 'seeds': bad seed range '5..2': want A..B or A,B,C");
   CHECK(load_error("<experiment><world file='w.xml'/><evaluation efforts='3,18'/></experiment>") ==
         "c.xml:1: <evaluation>: attribute 'efforts': '18' is not a training effort in 1..17");
+  CHECK(load_error("<experiment><world file='w.xml'/><evaluation efforts='3,6,3'/></experiment>") ==
+        "c.xml:1: <evaluation>: attribute 'efforts': '3' given twice");
+  CHECK(load_error("<experiment><world file='w.xml'/><training environments='no-low-normal, no-low-normal'/>"
+                   "</experiment>") ==
+        "c.xml:1: <training>: attribute 'environments': 'no-low-normal' given twice");
   CHECK(load_error("<experiment><world file='w.xml'/><evaluation holdout='no-low-fast'/></experiment>")
             .rfind("c.xml:1: <evaluation>: attribute 'holdout': unknown environment 'no-low-fast'", 0) == 0);
   CHECK(load_error("<experiment/>") == "c.xml:1: <experiment> needs a <world file=\"...\"/>");

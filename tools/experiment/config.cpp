@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -75,11 +76,16 @@ class Element {
     if (trim(v) == "all") return planner::all_environments();
     std::vector<planner::Environment> out;
     for (const auto& part : split(v, ',')) {
+      planner::Environment env;
       try {
-        out.push_back(planner::parse_environment(part));
+        env = planner::parse_environment(part);
       } catch (const std::exception& e) {
         fail(std::string("attribute '") + name + "': " + e.what());
       }
+      // A repeat would be trained/evaluated twice and could be picked twice as a source.
+      if (std::find(out.begin(), out.end(), env) != out.end())
+        fail(std::string("attribute '") + name + "': '" + part + "' given twice");
+      out.push_back(env);
     }
     if (out.empty()) fail(std::string("attribute '") + name + "': empty list");
     return out;
@@ -188,6 +194,9 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
           std::uint64_t x = 0;
           if (!parse_u64(part, x) || x < 1 || x > 17)
             el.fail("attribute 'efforts': '" + part + "' is not a training effort in 1..17");
+          // A repeat would evaluate the same cells twice and double their trial counts.
+          if (std::find(c.efforts.begin(), c.efforts.end(), static_cast<int>(x)) != c.efforts.end())
+            el.fail("attribute 'efforts': '" + part + "' given twice");
           c.efforts.push_back(static_cast<int>(x));
         }
       }
