@@ -80,11 +80,12 @@ void add_solve(CLI::App& group) {
   cmd->callback([o] {
     const Pomdp m = planner::read_pomdp_file(o->pomdp);
     const planner::QmdpPolicy p = planner::solve_qmdp(m, o->tolerance);
-    planner::write_alpha_file(o->out, p);
     std::fprintf(stderr, "QMDP: %d iterations, residual %.3g\n", p.iterations, p.residual);
+    // Checked before writing: a failed run leaves no output file (SPEC §8).
     if (!(p.residual < o->tolerance))
       throw std::runtime_error(o->pomdp + ": QMDP did not converge (residual " +
                                std::to_string(p.residual) + ")");
+    planner::write_alpha_file(o->out, p);
   });
 }
 
