@@ -164,17 +164,30 @@ KernelFitResult fit_lengthscale(std::span<const FitSource> sources, const Kernel
   return r;
 }
 
-KernelFitResult fit_lengthscale(std::span<const ModelFile> models, const KernelFitOptions& options) {
+namespace {
+KernelFitResult fit_models(std::span<const ModelFile> models, const EnvPoint* target,
+                           const KernelFitOptions& options) {
   std::vector<EnvPoint> pts;
   for (const auto& m : models) {
     if (m.kind != ModelFile::Kind::learned)
       throw std::invalid_argument("kernel fit: model '" + m.env + "' is not a learned model (no counts)");
     pts.push_back(m.coordinates);
   }
+  if (target) pts.push_back(*target);
   const auto norm = AxisNormalization::fit(pts);
   std::vector<FitSource> sources;
   for (const auto& m : models) sources.push_back({norm.apply(m.coordinates), transition_table(m), m.counts});
   return fit_lengthscale(sources, options);
+}
+}  // namespace
+
+KernelFitResult fit_lengthscale(std::span<const ModelFile> models, const KernelFitOptions& options) {
+  return fit_models(models, nullptr, options);
+}
+
+KernelFitResult fit_lengthscale(std::span<const ModelFile> models, const EnvPoint& target,
+                                const KernelFitOptions& options) {
+  return fit_models(models, &target, options);
 }
 
 }  // namespace efsim::planner

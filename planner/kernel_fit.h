@@ -74,5 +74,10 @@ KernelFitResult fit_lengthscale(std::span<const FitSource> sources, const Kernel
 // From learned model files: T = posterior mean, counts = the file's counts,
 // coordinates normalized over all the models' points. Needs ≥ 2 models.
 KernelFitResult fit_lengthscale(std::span<const ModelFile> models, const KernelFitOptions& options = {});
+// The same, with the coordinates normalized over the models' points and
+// `target` — the normalization experience_filter() uses for that target, so
+// the fitted ℓ is in the units the filter applies it in.
+KernelFitResult fit_lengthscale(std::span<const ModelFile> models, const EnvPoint& target,
+                                const KernelFitOptions& options = {});
 
 }  // namespace efsim::planner

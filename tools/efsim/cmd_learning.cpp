@@ -62,7 +62,8 @@ void run_filter(const FilterArgs& a) {
   if (a.fit) {
     pl::KernelFitOptions fo;
     fo.per_axis = a.per_axis;
-    const auto fit = pl::fit_lengthscale(sources, fo);
+    // Normalized as the filter at --at will be, so ℓ is in the filter's units.
+    const auto fit = pl::fit_lengthscale(sources, pl::coordinates(pl::parse_environment(a.at)), fo);
     std::printf("leave-one-environment-out log-likelihood over %zu models:\n", sources.size());
     std::printf("  %-12s %s\n", "lengthscale", "log-likelihood");
     for (const auto& [l, ll] : fit.curve) std::printf("  %-12.5g %.10g\n", l, ll);

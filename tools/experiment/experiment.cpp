@@ -239,7 +239,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
           if (sources.size() >= 2) {
             planner::KernelFitOptions fo;
             fo.per_axis = config.per_axis_fit;
-            const auto fit = planner::fit_lengthscale(sources, fo);
+            const auto fit = planner::fit_lengthscale(sources, planner::coordinates(h), fo);
             fitted.lengthscales = fit.lengthscales;
             ls.clear();
             for (double l : fit.lengthscales) ls += (ls.empty() ? "" : " ") + format_double(l);
