@@ -263,7 +263,9 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
   }
   res.metrics.total_time = k * dt;
   res.metrics.min_distance = min_dist;
-  res.metrics.collision_risk = std::isfinite(min_dist) && min_dist > 0 ? 1.0 / min_dist : 0.0;
+  // Centres closer than 1 cm count as 1 cm, so the risk stays finite and a
+  // (practically impossible) zero distance is the worst score, not the best.
+  res.metrics.collision_risk = std::isfinite(min_dist) ? 1.0 / std::max(min_dist, 0.01) : 0.0;
   res.metrics.time_taken = ego.released() ? res.metrics.total_time - ego.release_time() : 0.0;
   return res;
 }

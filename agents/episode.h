@@ -29,7 +29,7 @@ const char* ego_policy_name(EgoPolicy p);
 
 struct EpisodeMetrics {
   double min_distance = 0;    // m, centre-to-centre, ego to the nearest rival, over the episode
-  double collision_risk = 0;  // 1 / min_distance (0 with no rival ever)
+  double collision_risk = 0;  // 1 / max(min_distance, 1 cm) (0 with no rival ever)
   double discomfort = 0;      // ∫|a| dt of the ego, m/s
   double time_taken = 0;      // s, release at the stop sign -> goal (or -> episode end)
   double total_time = 0;      // s

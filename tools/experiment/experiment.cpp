@@ -118,7 +118,8 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
                                 const std::string& world_text, const RunOptions& options) {
   ExperimentResult result;
   const int jobs = thread_count(options);
-  const std::string version = EFSIM_VERSION;
+  // The build is part of the key: a rebuilt efsim may simulate differently.
+  const std::string version = std::string(EFSIM_VERSION) + " " + options.build_id;
   const std::string world_key = content_hash(world_text);
   const fs::path cache = options.out / "cache";
   for (const char* sub : {"training", "evaluation"}) {

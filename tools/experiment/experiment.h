@@ -5,7 +5,7 @@
 // same trial seeds; finally the result files.
 //
 // Stages are cached under OUT/cache keyed by the content they depend on (the
-// efsim version, the world file's bytes, the environment, the seeds, and for
+// efsim version and build, the world file's bytes, the environment, the seeds, and for
 // evaluation the model file's bytes), so a rerun after an interruption reuses
 // every finished piece and gives byte-identical results.
 #pragma once
@@ -24,6 +24,7 @@ struct RunOptions {
   int jobs = 0;                  // 0: every core
   std::ostream* log = nullptr;   // progress and stage lines; nullptr: silent
   bool terminal = false;         // log is a terminal: redraw progress lines
+  std::string build_id;          // part of every cache key: the running binary's hash
 };
 
 struct StageTiming {
