@@ -402,11 +402,14 @@ Nearest World::nearest_gap(int from, BodyRole role) const {
   return n;
 }
 
-std::vector<BodySnapshot> World::bodies(BodyRole role) const {
+namespace {
+// Snapshots of the live bodies, all of them or those of one role.
+template <class Bodies>
+std::vector<BodySnapshot> snapshots(const Bodies& bodies, const BodyRole* role) {
   std::vector<BodySnapshot> out;
-  for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
-    const auto& b = impl_->bodies[i];
-    if (!b || b->role != role) continue;
+  for (int i = 0; i < static_cast<int>(bodies.size()); ++i) {
+    const auto& b = bodies[i];
+    if (!b || (role && b->role != *role)) continue;
     BodySnapshot s;
     s.id = i;
     s.role = b->role;
@@ -416,20 +419,10 @@ std::vector<BodySnapshot> World::bodies(BodyRole role) const {
   }
   return out;
 }
+}  // namespace
 
-std::vector<BodySnapshot> World::bodies() const {
-  std::vector<BodySnapshot> out;
-  for (int i = 0; i < static_cast<int>(impl_->bodies.size()); ++i) {
-    const auto& b = impl_->bodies[i];
-    if (!b) continue;
-    BodySnapshot s;
-    s.id = i;
-    s.role = b->role;
-    s.box = b->box;
-    s.height = b->height;
-    out.push_back(s);
-  }
-  return out;
-}
+std::vector<BodySnapshot> World::bodies(BodyRole role) const { return snapshots(impl_->bodies, &role); }
+
+std::vector<BodySnapshot> World::bodies() const { return snapshots(impl_->bodies, nullptr); }
 
 }  // namespace efsim::sim
