@@ -20,6 +20,8 @@ foreach(dir planner sim agents worlds render experiment debug cli shared)
     set(libs efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment efsim_debug)
   elseif(dir STREQUAL "shared")
     set(libs efsim_planner)
+  elseif(dir STREQUAL "agents")
+    set(libs efsim_agents efsim_worlds)  # agents' cases load the shipped world file
   else()
     set(libs efsim_${dir})
   endif()
