@@ -14,6 +14,7 @@ option(EFSIM_WERROR "Treat warnings as errors" ON)
 option(EFSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(EFSIM_BUILD_TESTS "Build the doctest suites" ON)
 option(EFSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(EFSIM_BUILD_PYTHON "Build the Python module (pybind11-dev, python3-dev, python3-numpy)" ON)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12's -Wrestrict misfires inside libstdc++ on std::string concatenation
@@ -29,24 +30,30 @@ if(EFSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# --- Dependencies: Debian 12 packages only (tools/setup installs them) --------
-# Bullet in module mode: Debian's BulletConfig.cmake has broken include paths.
-find_package(Bullet REQUIRED MODULE)
-add_library(efsim_bullet INTERFACE)
-target_include_directories(efsim_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
-target_link_libraries(efsim_bullet INTERFACE ${BULLET_LIBRARIES})
-find_package(Eigen3 REQUIRED CONFIG)
-find_package(tinyxml2 REQUIRED CONFIG)
-find_package(PNG REQUIRED)
-find_package(CLI11 REQUIRED CONFIG)
-find_package(nlohmann_json REQUIRED CONFIG)
-find_package(OpenMP REQUIRED)
-find_package(PkgConfig REQUIRED)
-# OSMesa only: linking libGL beside it makes glGetString return NULL.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
-# Every target includes from the project root: #include "planner/qmdp.h".
-include_directories(${PROJECT_SOURCE_DIR})
+# --- Dependencies: Debian 12 packages only (tools/setup installs them) --------
+# The libraries' dependencies are found by cmake/efsimDependencies.cmake, which
+# efsimConfig.cmake includes as well, so a consumer of the installed package
+# finds exactly the same ones (Bullet in module mode, OSMesa via pkg-config).
+include(${PROJECT_SOURCE_DIR}/cmake/efsimDependencies.cmake)
+find_package(CLI11 REQUIRED CONFIG)  # the efsim binary only
+
+# Usage requirements of one library folder (efsim_<dir>, exported as
+# efsim::<dir>): headers are included as "<dir>/<name>.h" from the source root
+# (build) or from <prefix>/include/efsim (install), and C++20 is required of
+# every consumer. Each folder's CMakeLists.txt states its own dependencies.
+function(efsim_library target dir)
+  add_library(efsim::${dir} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${dir} POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/efsim>)
+  file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.h)
+  target_sources(${target} PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES ${headers})
+  set_property(GLOBAL APPEND PROPERTY EFSIM_EXPORTED_TARGETS ${target})
+endfunction()
 
 # One static library per folder: efsim_planner, efsim_sim, efsim_agents,
 # efsim_worlds, efsim_render. Arrows: planner and sim depend on nothing of ours;
@@ -57,6 +64,15 @@ foreach(dir planner sim agents worlds render)
   endif()
 endforeach()
 add_subdirectory(tools)
+if(EFSIM_BUILD_PYTHON)
+  # Debian's interpreter by default: its numpy/pytest/pybind11 are for
+  # /usr/bin/python3, not for another python3 that may come first on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built and tested for")
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(python)
+endif()
 
 if(EFSIM_BUILD_TESTS)
   find_package(doctest REQUIRED CONFIG)
@@ -64,5 +80,20 @@ if(EFSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-install(TARGETS efsim RUNTIME DESTINATION bin)
-install(FILES worlds/t_intersection.xml worlds/table1.xml DESTINATION share/efsim/worlds OPTIONAL)
+# --- Install: cmake --install build --prefix P ---------------------------------
+# P/bin/efsim, P/lib/libefsim_*.a, P/include/efsim/<dir>/*.h, P/share/efsim/worlds,
+# P/lib/cmake/efsim/efsimConfig.cmake (+ version, targets, dependencies).
+get_property(efsim_exported GLOBAL PROPERTY EFSIM_EXPORTED_TARGETS)
+install(TARGETS ${efsim_exported} EXPORT efsimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/efsim)
+install(TARGETS efsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES worlds/t_intersection.xml worlds/table1.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/efsim/worlds)
+set(EFSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/efsim)
+install(EXPORT efsimTargets NAMESPACE efsim:: DESTINATION ${EFSIM_CMAKE_DIR})
+configure_package_config_file(cmake/efsimConfig.cmake.in ${PROJECT_BINARY_DIR}/efsimConfig.cmake
+                              INSTALL_DESTINATION ${EFSIM_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/efsimConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/efsimConfig.cmake ${PROJECT_BINARY_DIR}/efsimConfigVersion.cmake
+              cmake/efsimDependencies.cmake DESTINATION ${EFSIM_CMAKE_DIR})

@@ -2,6 +2,7 @@
 // always-go baseline) and the ego, every 0.05 s until the goal, a collision,
 // a deadlock or the time limit. A pure function of (scenario, env, seed,
 // model): one std::mt19937_64 seeded from (seed, env name), nothing global.
+// Step by step: agents/episode_stepper.h (run_episode loops over it).
 #pragma once
 #include <cstdint>
 #include <map>

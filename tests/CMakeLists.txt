@@ -44,3 +44,34 @@ foreach(dir planner sim agents worlds render experiment debug cli shared)
     doctest_discover_tests(test_${dir} TEST_PREFIX "${dir}: ")
   endif()
 endforeach()
+
+# Golden traces (tests/golden/golden.sh): a fresh `efsim run` for 3 envs x 2
+# seeds diffed byte for byte. After an intended behaviour change:
+#   cmake --build build --target golden_update    (then review git diff tests/golden)
+add_test(NAME golden COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh check $<TARGET_FILE:efsim>
+                             ${PROJECT_SOURCE_DIR})
+add_custom_target(golden_update COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh update
+                  $<TARGET_FILE:efsim> ${PROJECT_SOURCE_DIR} DEPENDS efsim VERBATIM)
+
+# The installed package: install to a temporary prefix, build a consumer with
+# find_package(efsim REQUIRED) against it, run it (tests/package/). Not in a
+# sanitizer build: the exported targets do not carry -fsanitize, so a plain
+# consumer cannot link instrumented libraries (nor would that test memory).
+if(NOT EFSIM_SANITIZE)
+if(EFSIM_BUILD_PYTHON)
+  set(efsim_python_exe ${Python3_EXECUTABLE})
+else()
+  find_program(efsim_python_exe NAMES python3 REQUIRED)
+endif()
+add_test(NAME package COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${PROJECT_BINARY_DIR}
+                              ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${efsim_python_exe}
+                              $<IF:$<BOOL:${EFSIM_BUILD_PYTHON}>,with-python,no-python>)
+set_tests_properties(package PROPERTIES RUN_SERIAL TRUE)  # compiles a project: not beside other suites
+endif()
+
+# The Python module's suite (pytest from Debian's python3-pytest).
+if(EFSIM_BUILD_PYTHON)
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;EFSIM_BINARY=$<TARGET_FILE:efsim>;EFSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -87,7 +87,7 @@ void run(const Opts& o) {
   ro.jobs = o.jobs;
   ro.log = o.quiet ? nullptr : &std::cerr;
   ro.terminal = !o.quiet && ::isatty(STDERR_FILENO);
-  ro.build_id = content_hash(read_file("/proc/self/exe"));
+  ro.build_id = build_id();
   if (ro.log)
     std::cerr << "efsim experiment: " << config_path << " -> " << o.out << " ("
               << config.training_envs.size() << " training environments x " << config.training_seeds.size()

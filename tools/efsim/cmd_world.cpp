@@ -101,7 +101,7 @@ void generate_command(const GenerateArgs& a) {
   planner::remove_stale_temporaries(parts);
   std::string seeds_key;
   for (auto s : seeds) seeds_key += std::to_string(s) + ",";
-  const std::string run_key = std::string(EFSIM_VERSION) + " " + experiment::content_hash(experiment::read_file("/proc/self/exe")) + "\n" + experiment::read_file(a.world) + "\n" +
+  const std::string run_key = std::string(EFSIM_VERSION) + " " + experiment::build_id() + "\n" + experiment::read_file(a.world) + "\n" +
                               (a.model.empty() ? std::string("prior") : experiment::read_file(a.model)) + "\n" +
                               a.policy + "\n" + seeds_key;
   const long total = static_cast<long>(envs.size() * seeds.size());

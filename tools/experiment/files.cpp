@@ -28,6 +28,14 @@ std::string read_file(const std::filesystem::path& path) {
   return ss.str();
 }
 
+std::string build_id() {
+  for (const char* self : {"/proc/self/exe", "/proc/curproc/file"}) {
+    std::ifstream in(self, std::ios::binary);
+    if (in) return content_hash(read_file(self));
+  }
+  return std::string("version ") + EFSIM_VERSION;
+}
+
 void write_file_atomic(const std::filesystem::path& path, std::string_view data) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   planner::write_file_atomic(path, data);
