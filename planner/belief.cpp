@@ -21,8 +21,21 @@ namespace {
 
 // Two doubles; GCC/Clang lower this to one SSE2 register op on x86-64 and
 // to the equivalent on other targets. Lanes never mix until the row's end,
-// so the arithmetic is the same as two scalar accumulators.
+// so the arithmetic is the same as two scalar accumulators; that is also the
+// portable path (other compilers, or -DEFSIM_PORTABLE_LANES, built and tested
+// as test_planner_portable_lanes), which gives the same bits.
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(EFSIM_PORTABLE_LANES)
+#define EFSIM_VECTOR_LANES 1
 using v2d = double __attribute__((vector_size(16)));
+#else
+struct v2d {
+  double lane[2];
+  double operator[](int i) const { return lane[i]; }
+  friend v2d operator+(v2d a, v2d b) { return {{a.lane[0] + b.lane[0], a.lane[1] + b.lane[1]}}; }
+  friend v2d operator*(v2d a, v2d b) { return {{a.lane[0] * b.lane[0], a.lane[1] * b.lane[1]}}; }
+  v2d& operator+=(v2d b) { return *this = *this + b; }
+};
+#endif
 
 // Transpose of per-action rows: out.row(c) = {(r, m.row(r)[c])}, columns ascending.
 SparseRows transpose(const SparseRows& m, std::size_t cols) {
@@ -73,8 +86,16 @@ namespace {
 
 // Loads of two doubles: a stored pair (16-byte aligned) and two neighbours of
 // b (only 8-byte aligned; memcpy makes that explicit to every compiler).
+#ifdef EFSIM_VECTOR_LANES
 using v2d_a = double __attribute__((vector_size(16), may_alias));
 inline v2d ld_a(const void* p) { return *static_cast<const v2d_a*>(p); }
+#else
+inline v2d ld_a(const void* p) {
+  v2d v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+#endif
 inline v2d ld_u(const double* p) {
   v2d v;
   std::memcpy(&v, p, sizeof v);

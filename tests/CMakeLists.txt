@@ -75,3 +75,11 @@ if(EFSIM_BUILD_PYTHON)
   set_tests_properties(python PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;EFSIM_BINARY=$<TARGET_FILE:efsim>;EFSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The belief update's portable lane path (planner/belief.cpp without GCC
+# vector extensions), checked by the belief/QMDP cases of the planner suite.
+add_executable(test_planner_portable_lanes ${PROJECT_SOURCE_DIR}/planner/belief.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/planner/core_solver_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp)
+target_compile_definitions(test_planner_portable_lanes PRIVATE EFSIM_PORTABLE_LANES)
+target_link_libraries(test_planner_portable_lanes PRIVATE efsim_planner doctest::doctest)
+doctest_discover_tests(test_planner_portable_lanes TEST_PREFIX "planner (portable lanes): ")
