@@ -12,8 +12,14 @@ foreach(f ${EFSIM_PY_SOURCES})
   get_filename_component(n ${f} NAME)
   configure_file(${f} ${PROJECT_BINARY_DIR}/python/efsim/${n} COPYONLY)
 endforeach()
-set(EFSIM_PYTHON_INSTALL_DIR
-    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+# Debian's interpreter looks in <prefix>/lib/python3.X/dist-packages for
+# prefix /usr/local (its sys.path), others in site-packages.
+if(Python3_SITEARCH MATCHES "dist-packages")
+  set(efsim_py_packages dist-packages)
+else()
+  set(efsim_py_packages site-packages)
+endif()
+set(EFSIM_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${efsim_py_packages}"
     CACHE STRING "Where the efsim Python package is installed, relative to the prefix")
 install(TARGETS efsim_python LIBRARY DESTINATION ${EFSIM_PYTHON_INSTALL_DIR}/efsim)
 install(FILES ${EFSIM_PY_SOURCES} DESTINATION ${EFSIM_PYTHON_INSTALL_DIR}/efsim)
