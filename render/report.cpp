@@ -303,6 +303,13 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
       write_png(files_dir / name, contact_sheet(images, captions, cs));
       written.push_back(files_dir / name);
       h += "<h3>" + esc(display(method)) + "</h3><img src=\"" + esc(rel + name) + "\" alt=\"episode snapshots\">\n";
+      if (o.viewer) {  // the same episode in the interactive viewer (efsim view)
+        const std::string page = "episode_" + method + ".html";
+        write_text_file(files_dir / page, o.viewer(sample_env, o.snapshot_seed, model));
+        written.push_back(files_dir / page);
+        h += "<p><a href=\"" + esc(rel + page) + "\">Open this episode in the viewer</a> (scrub, click a rival to see "
+             "what its decision component believed)</p>\n";
+      }
     }
   }
   h += "</body></html>\n";

@@ -19,10 +19,16 @@ namespace efsim::render {
 using EpisodeSnapshots = std::function<std::vector<std::pair<std::string, Image>>(
     const std::string& env, std::uint64_t seed, const std::filesystem::path& model_file)>;
 
+// The HTML of an interactive viewer page (efsim view) of the same sample
+// episode; supplied by the caller (render/ knows no planner trace). Optional.
+using EpisodeViewer = std::function<std::string(const std::string& env, std::uint64_t seed,
+                                                const std::filesystem::path& model_file)>;
+
 struct ReportOptions {
   std::filesystem::path results;  // the experiment's output folder
   std::filesystem::path html;     // the page; pictures go in <stem>_files/ beside it
   EpisodeSnapshots snapshots;     // optional
+  EpisodeViewer viewer;           // optional: a viewer page per sample episode, linked under its snapshots
   std::uint64_t snapshot_seed = 0;
 };
 

@@ -42,3 +42,10 @@ foreach(dir planner sim agents worlds render experiment debug cli shared)
     doctest_discover_tests(test_${dir} TEST_PREFIX "${dir}: ")
   endif()
 endforeach()
+
+# The episode viewer in a real browser (headless Debian Chromium over the
+# DevTools pipe, tests/browser/cdp.py); exits 77 (skipped) without Chromium.
+set(EFSIM_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with Debian's modules, for the browser tests")
+add_test(NAME "browser: viewer" COMMAND ${EFSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.py
+         $<TARGET_FILE:efsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser_viewer)
+set_tests_properties("browser: viewer" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)

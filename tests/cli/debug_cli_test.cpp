@@ -26,10 +26,11 @@ TEST_CASE("debug: efsim trace writes the same bytes twice, one line per step") {
   REQUIRE(b.status == 0);
   const std::string ta = read_text(d / "a.jsonl"), tb = read_text(d / "b.jsonl");
   CHECK(ta == tb);
-  const auto lines = std::count(ta.begin(), ta.end(), '\n');
+  const auto lines = std::count(ta.begin(), ta.end(), '\n');  // the header line, then one per step
   CHECK(lines > 20);
-  CHECK(a.out.find("no-high-aggressive seed 0: " + std::to_string(lines) + " planner steps, ") == 0);
-  CHECK(ta.rfind("{\"t\":0.0,\"step\":0,\"ego\":{", 0) == 0);
+  CHECK(a.out.find("no-high-aggressive seed 0: " + std::to_string(lines - 1) + " planner steps, ") == 0);
+  CHECK(ta.rfind("{\"efsim_trace\":2,\"world\":", 0) == 0);
+  CHECK(ta.find("\n{\"t\":0.0,\"step\":0,\"ego\":{") == ta.find('\n'));
   CHECK_FALSE(std::filesystem::exists(d / "a.jsonl.tmp"));
 
   // explain at a time past the end: the last step, and says so.

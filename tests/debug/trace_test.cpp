@@ -119,10 +119,9 @@ TEST_CASE("debug: same seed, same trace bytes; reading it back reproduces them")
   const auto b = run_traced(dense_aggressive(1));
   CHECK(a.jsonl == b.jsonl);
   CHECK(a.jsonl.size() > 1000);
-  const auto back = parse_trace(a.jsonl, "mem");
-  std::string again;
-  for (const auto& s : back) again += trace_line(s) + "\n";
-  CHECK(again == a.jsonl);
+  const auto back = parse_trace_file(a.jsonl, "mem");  // header line + one line per step
+  CHECK(back.steps.size() == a.steps.size());
+  CHECK(trace_text(back) == a.jsonl);
   CHECK(run_traced(dense_aggressive(2)).jsonl != a.jsonl);
 }
 

@@ -1,6 +1,7 @@
 // The planner debug trace (see trace.h).
 #include "tools/debug/trace.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -109,6 +110,57 @@ DcTrace parse_dc(const LineContext& c, const nlohmann::ordered_json& j, const st
   return d;
 }
 
+const nlohmann::ordered_json& array_field(const LineContext& c, const nlohmann::ordered_json& obj, const char* key,
+                                          const std::string& where = "") {
+  const auto& v = field(c, obj, key, where);
+  if (!v.is_array()) c.fail("field '" + path_of(where, key) + "' is not an array");
+  return v;
+}
+
+sim::Vec2 point(const LineContext& c, const nlohmann::ordered_json& v, const std::string& where) {
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+    c.fail("field '" + where + "' is not a point [x, y]");
+  return {v[0].get<double>(), v[1].get<double>()};
+}
+std::vector<sim::Vec2> points(const LineContext& c, const nlohmann::ordered_json& obj, const char* key,
+                              const std::string& where = "") {
+  const auto& a = array_field(c, obj, key, where);
+  std::vector<sim::Vec2> out;
+  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(point(c, a[i], path_of(where, key) + "[" + std::to_string(i) + "]"));
+  return out;
+}
+sim::OrientedBox box(const LineContext& c, const nlohmann::ordered_json& j, const std::string& where) {
+  sim::OrientedBox b;
+  b.pose.p = {number(c, j, "x", where), number(c, j, "y", where)};
+  b.pose.yaw = number(c, j, "yaw", where);
+  b.length = number(c, j, "length", where);
+  b.width = number(c, j, "width", where);
+  return b;
+}
+
+void parse_truth(const LineContext& c, const nlohmann::ordered_json& j, TraceStep& s) {
+  const auto& rivals = array_field(c, j, "rivals");
+  for (std::size_t i = 0; i < rivals.size(); ++i) {
+    const std::string w = "rivals[" + std::to_string(i) + "]";
+    RivalTruth r;
+    r.id = integer(c, rivals[i], "id", w);
+    const auto b = box(c, rivals[i], w);
+    r.x = b.pose.p.x;
+    r.y = b.pose.p.y;
+    r.yaw = b.pose.yaw;
+    r.length = b.length;
+    r.width = b.width;
+    r.speed = number(c, rivals[i], "speed", w);
+    r.behavior = text(c, rivals[i], "behavior", w);
+    r.perceived = boolean(c, rivals[i], "perceived", w);
+    s.rivals.push_back(std::move(r));
+  }
+  s.eye = point(c, field(c, j, "eye", ""), "eye");
+  s.sight = text(c, j, "sight");
+  if (s.sight.find_first_not_of("01") != std::string::npos) c.fail("field 'sight' holds a character other than 0 and 1");
+  s.has_truth = true;
+}
+
 TraceStep parse_step(const LineContext& c, const nlohmann::ordered_json& j) {
   if (!j.is_object()) c.fail("a trace line must be a JSON object");
   TraceStep s;
@@ -144,6 +196,9 @@ TraceStep parse_step(const LineContext& c, const nlohmann::ordered_json& j) {
     if (!d.is_number_integer()) c.fail("field 'dropped' holds a non-integer");
     s.dropped.push_back(d.get<int>());
   }
+  // Version-2 fields: all three or none (parse_trace_file requires them
+  // under a version-2 header).
+  if (j.contains("rivals") || j.contains("eye") || j.contains("sight")) parse_truth(c, j, s);
   if (s.decided_by.reason == DecisionReason::decision_component) {
     bool found = false;
     for (const auto& d : s.dcs) found = found || d.rival == s.decided_by.rival;
@@ -152,7 +207,115 @@ TraceStep parse_step(const LineContext& c, const nlohmann::ordered_json& j) {
   return s;
 }
 
+TraceHeader parse_header(const LineContext& c, const nlohmann::ordered_json& j) {
+  TraceHeader h;
+  h.version = integer(c, j, "efsim_trace");
+  if (h.version != kTraceVersion)
+    c.fail("trace version " + std::to_string(h.version) + " is not supported (this efsim reads 1 and " +
+           std::to_string(kTraceVersion) + ")");
+  h.world = text(c, j, "world");
+  h.env = text(c, j, "env");
+  const auto& seed = field(c, j, "seed", "");
+  if (!seed.is_number_unsigned()) c.fail("field 'seed' is not a non-negative integer");
+  h.seed = seed.get<std::uint64_t>();
+  h.policy = text(c, j, "policy");
+  h.model = text(c, j, "model");
+  h.outcome = text(c, j, "outcome");
+  h.total_time = number(c, j, "total_time");
+  h.dt = number(c, j, "dt");
+  if (!(h.dt > 0)) c.fail("field 'dt' must be > 0");
+  const auto& g = field(c, j, "geometry", "");
+  const std::string gw = "geometry";
+  const auto& lanes = array_field(c, g, "lanes", gw);
+  for (std::size_t i = 0; i < lanes.size(); ++i) {
+    const std::string w = gw + ".lanes[" + std::to_string(i) + "]";
+    sim::LaneSnapshot l;
+    l.width = number(c, lanes[i], "width", w);
+    l.centerline = points(c, lanes[i], "centerline", w);
+    h.geometry.lanes.push_back(std::move(l));
+  }
+  const auto stop = points(c, g, "stop_line", gw);
+  if (stop.size() != 2) c.fail("field 'geometry.stop_line' must hold two points");
+  h.geometry.stop_line_a = stop[0];
+  h.geometry.stop_line_b = stop[1];
+  h.geometry.junction = box(c, field(c, g, "junction", gw), gw + ".junction");
+  const auto& occ = array_field(c, g, "occluders", gw);
+  for (std::size_t i = 0; i < occ.size(); ++i) {
+    const std::string w = gw + ".occluders[" + std::to_string(i) + "]";
+    TraceOccluder o;
+    o.role = text(c, occ[i], "role", w);
+    if (o.role != "parked_car" && o.role != "building")
+      c.fail("field '" + w + ".role': unknown role '" + o.role + "' (want parked_car or building)");
+    o.box = box(c, occ[i], w);
+    o.height = number(c, occ[i], "height", w);
+    h.geometry.occluders.push_back(std::move(o));
+  }
+  h.geometry.ego_route = points(c, g, "ego_route", gw);
+  const auto& ego = field(c, g, "ego", gw);
+  h.geometry.ego_length = number(c, ego, "length", gw + ".ego");
+  h.geometry.ego_width = number(c, ego, "width", gw + ".ego");
+  h.geometry.sight_samples = points(c, g, "sight_samples", gw);
+  return h;
+}
+
+nlohmann::ordered_json xy(sim::Vec2 p) { return nlohmann::ordered_json::array({p.x, p.y}); }
+nlohmann::ordered_json xys(const std::vector<sim::Vec2>& ps) {
+  auto a = nlohmann::ordered_json::array();
+  for (const auto& p : ps) a.push_back(xy(p));
+  return a;
+}
+void put_box(nlohmann::ordered_json& j, const sim::OrientedBox& b) {
+  j["x"] = b.pose.p.x;
+  j["y"] = b.pose.p.y;
+  j["yaw"] = b.pose.yaw;
+  j["length"] = b.length;
+  j["width"] = b.width;
+}
+
 }  // namespace
+
+std::string trace_header_line(const TraceHeader& h) {
+  using oj = nlohmann::ordered_json;
+  oj g;
+  oj lanes = oj::array();
+  for (const auto& l : h.geometry.lanes) lanes.push_back(oj{{"width", l.width}, {"centerline", xys(l.centerline)}});
+  g["lanes"] = lanes;
+  g["stop_line"] = oj::array({xy(h.geometry.stop_line_a), xy(h.geometry.stop_line_b)});
+  oj junction;
+  put_box(junction, h.geometry.junction);
+  g["junction"] = junction;
+  oj occ = oj::array();
+  for (const auto& o : h.geometry.occluders) {
+    oj j;
+    j["role"] = o.role;
+    put_box(j, o.box);
+    j["height"] = o.height;
+    occ.push_back(std::move(j));
+  }
+  g["occluders"] = occ;
+  g["ego_route"] = xys(h.geometry.ego_route);
+  g["ego"] = oj{{"length", h.geometry.ego_length}, {"width", h.geometry.ego_width}};
+  g["sight_samples"] = xys(h.geometry.sight_samples);
+  oj out;
+  out["efsim_trace"] = h.version;
+  out["world"] = h.world;
+  out["env"] = h.env;
+  out["seed"] = h.seed;
+  out["policy"] = h.policy;
+  out["model"] = h.model;
+  out["outcome"] = h.outcome;
+  out["total_time"] = h.total_time;
+  out["dt"] = h.dt;
+  out["geometry"] = g;
+  return out.dump();
+}
+
+std::string trace_text(const Trace& t) {
+  std::string out;
+  if (t.header) out += trace_header_line(*t.header) + "\n";
+  for (const auto& s : t.steps) out += trace_line(s) + "\n";
+  return out;
+}
 
 int deciding_dc(const std::vector<DcTrace>& dcs, Action action) {
   for (const auto& d : dcs)
@@ -160,7 +323,7 @@ int deciding_dc(const std::vector<DcTrace>& dcs, Action action) {
   return -1;
 }
 
-TraceStep trace_step(const agents::StepView& v) {
+TraceStep trace_step(const agents::StepView& v, const std::vector<std::string>& behavior_names) {
   if (!v.snapshot || !v.decision || !v.components || v.snapshot->vehicles.empty())
     throw std::invalid_argument("trace: incomplete step view (no snapshot, decision or components)");
   const auto& space = planner::stop_uncontrolled_space();
@@ -196,6 +359,29 @@ TraceStep trace_step(const agents::StepView& v) {
     d.wanted = dc.wanted;
     d.fallback = dc.fallback;
     s.dcs.push_back(std::move(d));
+  }
+  if (v.percept) {
+    s.has_truth = true;
+    for (std::size_t i = 1; i < v.snapshot->vehicles.size(); ++i) {
+      const auto& b = v.snapshot->vehicles[i];
+      if (b.role != sim::BodyRole::rival) continue;
+      RivalTruth r;
+      r.id = b.id;
+      r.x = b.box.pose.p.x;
+      r.y = b.box.pose.p.y;
+      r.yaw = b.box.pose.yaw;
+      r.length = b.box.length;
+      r.width = b.box.width;
+      r.speed = b.speed;
+      r.behavior = b.behavior >= 0 && static_cast<std::size_t>(b.behavior) < behavior_names.size()
+                       ? behavior_names[static_cast<std::size_t>(b.behavior)]
+                       : "unknown";
+      r.perceived = b.perceived;
+      s.rivals.push_back(std::move(r));
+    }
+    std::sort(s.rivals.begin(), s.rivals.end(), [](const RivalTruth& a, const RivalTruth& b) { return a.id < b.id; });
+    s.eye = v.percept->eye.p;
+    for (const auto& ray : v.percept->rays) s.sight += ray.blocked ? '0' : '1';
   }
   s.decided_by.reason = v.decision->reason;
   if (s.decided_by.reason == DecisionReason::decision_component) {
@@ -260,6 +446,25 @@ nlohmann::ordered_json to_json(const TraceStep& s) {
   out["released"] = s.released;
   out["dcs"] = dcs;
   out["dropped"] = s.dropped;
+  if (s.has_truth) {
+    oj rivals = oj::array();
+    for (const auto& r : s.rivals) {
+      oj j;
+      j["id"] = r.id;
+      j["x"] = r.x;
+      j["y"] = r.y;
+      j["yaw"] = r.yaw;
+      j["length"] = r.length;
+      j["width"] = r.width;
+      j["speed"] = r.speed;
+      j["behavior"] = r.behavior;
+      j["perceived"] = r.perceived;
+      rivals.push_back(std::move(j));
+    }
+    out["rivals"] = rivals;
+    out["eye"] = xy(s.eye);
+    out["sight"] = s.sight;
+  }
   return out;
 }
 
@@ -274,8 +479,9 @@ std::string TraceRecorder::jsonl() const {
   return out;
 }
 
-std::vector<TraceStep> parse_trace(const std::string& content, const std::string& source) {
-  std::vector<TraceStep> steps;
+Trace parse_trace_file(const std::string& content, const std::string& source) {
+  Trace trace;
+  auto& steps = trace.steps;
   std::istringstream in(content);
   std::string line;
   int n = 0;
@@ -289,20 +495,37 @@ std::vector<TraceStep> parse_trace(const std::string& content, const std::string
     } catch (const nlohmann::ordered_json::parse_error& e) {
       c.fail(std::string("malformed JSON: ") + e.what());
     }
+    if (j.is_object() && j.contains("efsim_trace")) {
+      if (trace.header || !steps.empty()) c.fail("a trace header must be the first line");
+      trace.header = parse_header(c, j);
+      continue;
+    }
     steps.push_back(parse_step(c, j));
+    if (trace.header) {
+      if (!steps.back().has_truth) c.fail("missing field 'rivals' (required by the version-2 header)");
+      if (steps.back().sight.size() != trace.header->geometry.sight_samples.size())
+        c.fail("field 'sight' has " + std::to_string(steps.back().sight.size()) + " flags, the header " +
+               std::to_string(trace.header->geometry.sight_samples.size()) + " sight samples");
+    }
     if (steps.size() > 1 && !(steps.back().t > steps[steps.size() - 2].t))
       c.fail("time " + std::to_string(steps.back().t) + " does not increase");
   }
   if (steps.empty()) throw std::runtime_error(source + ": empty trace (no step)");
-  return steps;
+  return trace;
 }
 
-std::vector<TraceStep> read_trace(const std::string& path) {
+std::vector<TraceStep> parse_trace(const std::string& content, const std::string& source) {
+  return parse_trace_file(content, source).steps;
+}
+
+Trace read_trace_file(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error(path + ": cannot open trace");
   std::ostringstream ss;
   ss << f.rdbuf();
-  return parse_trace(ss.str(), path);
+  return parse_trace_file(ss.str(), path);
 }
+
+std::vector<TraceStep> read_trace(const std::string& path) { return read_trace_file(path).steps; }
 
 }  // namespace efsim::debug

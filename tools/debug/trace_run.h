@@ -1,6 +1,7 @@
 // One traced episode: load the world, pick the environment, load (or build)
 // the model, solve QMDP and run the episode with a TraceRecorder — the same
-// library calls as `efsim run`, so a trace shows exactly that run.
+// library calls as `efsim run`, so a trace shows exactly that run (sight rays
+// are recorded for the trace; that changes no number of the run).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -21,9 +22,14 @@ struct TraceRunArgs {
 
 struct TracedEpisode {
   agents::EpisodeResult result;
-  std::vector<TraceStep> steps;
-  std::string jsonl;  // the trace file's bytes
+  Trace trace;                   // header (version 2) and steps
+  std::vector<TraceStep> steps;  // = trace.steps
+  std::string jsonl;             // the trace file's bytes: header line, then one line per step
 };
+
+// The version-2 header of an episode of `scenario` in `env` run with `args`.
+TraceHeader trace_header(const agents::Scenario& scenario, const agents::EnvSelection& env, const TraceRunArgs& args,
+                         const agents::EpisodeResult& result);
 
 TracedEpisode run_traced(const TraceRunArgs& args);
 

@@ -1,6 +1,7 @@
 // efsim subcommands of the "debug" group: trace (one episode -> a per-step
-// planner trace, JSON Lines) and explain (a trace -> why the ego did what it
-// did at a time, or one rival's DC over time).
+// planner trace, JSON Lines), explain (a trace -> why the ego did what it
+// did at a time, or one rival's DC over time) and view (an episode or one or
+// two traces -> one self-contained HTML page to scrub through).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "agents/episode_io.h"
 #include "tools/debug/explain.h"
 #include "tools/debug/trace_run.h"
+#include "tools/debug/view_data.h"
 #include "tools/efsim/commands.h"
 
 namespace efsim::cli {
@@ -24,6 +26,38 @@ struct ExplainArgs {
   double t = 0;
   int rival = -1;
 };
+
+struct ViewArgs {
+  debug::TraceRunArgs run;
+  std::vector<std::string> traces, labels;
+  std::string out;
+};
+
+void view_command(const ViewArgs& a) {
+  if (a.traces.size() > 2) throw CLI::ValidationError("--trace", "give at most two traces (got " + std::to_string(a.traces.size()) + ")");
+  const std::size_t runs = a.traces.empty() ? 1 : a.traces.size();
+  if (a.labels.size() > runs)
+    throw CLI::ValidationError("--label", std::to_string(a.labels.size()) + " labels for " + std::to_string(runs) +
+                                              " run" + (runs == 1 ? "" : "s"));
+  std::vector<debug::ViewRun> views;
+  if (a.traces.empty()) {
+    auto traced = debug::run_traced(a.run);
+    const std::string name = a.run.env + " seed " + std::to_string(a.run.seed);
+    views.push_back({a.labels.empty() ? "" : a.labels[0], name, std::move(traced.trace)});
+  } else {
+    for (std::size_t i = 0; i < a.traces.size(); ++i)
+      views.push_back({i < a.labels.size() ? a.labels[i] : std::filesystem::path(a.traces[i]).stem().string(), a.traces[i],
+                       debug::read_trace_file(a.traces[i])});
+  }
+  const std::string page = debug::view_page(views);
+  const std::filesystem::path out(a.out);
+  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+  agents::write_file_atomic(out, page);
+  std::size_t steps = 0;
+  for (const auto& v : views) steps += v.trace.steps.size();
+  std::printf("%s: %zu run%s, %zu planner steps, %.0f KB\n", a.out.c_str(), views.size(), views.size() == 1 ? "" : "s", steps,
+              static_cast<double>(page.size()) / 1024.0);
+}
 
 void trace_command(const TraceArgs& a) {
   const auto traced = debug::run_traced(a.run);
@@ -71,6 +105,27 @@ void register_debug_commands(CLI::App& app) {
       else
         std::cout << debug::explain_at(steps, args->t);
     });
+  }
+  {
+    auto args = std::make_shared<ViewArgs>();
+    auto* c = app.add_subcommand(
+        "view", "Write one self-contained offline HTML page to scrub through an episode (run here, as 'efsim trace') "
+                "or one or two traces: the scene, the actions, every DC's belief and efsim explain's accounts");
+    auto* world = c->add_option("--world", args->run.world, "World file (XML), for an episode run here")->capture_default_str();
+    auto* env = c->add_option("--env", args->run.env, "Environment VIS-DENSITY-BEHAVIOR, for an episode run here")
+                    ->capture_default_str();
+    auto* seed = c->add_option("--seed", args->run.seed, "Episode seed, for an episode run here")->capture_default_str();
+    auto* model = c->add_option("--model", args->run.model, "Model file (JSON) for MODIA; default: the prior model");
+    auto* policy = c->add_option("--policy", args->run.policy, "Ego policy: modia | always-go")->capture_default_str();
+    auto* trace = c->add_option("--trace", args->traces,
+                                "Trace file written by 'efsim trace' (give two to compare them, scrubbed together)");
+    for (auto* o : {world, env, seed, model, policy}) {
+      trace->excludes(o);
+      o->excludes(trace);
+    }
+    c->add_option("--label", args->labels, "A name for each run, in --trace order (default: the trace's file name)");
+    c->add_option("--out", args->out, "HTML file to write")->required();
+    c->callback([args] { view_command(*args); });
   }
 }
 

@@ -21,6 +21,8 @@
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
 #include "render/report.h"
+#include "tools/debug/trace_run.h"
+#include "tools/debug/view_data.h"
 #include "worlds/world_file.h"
 
 namespace efsim::cli {
@@ -55,6 +57,19 @@ render::EpisodeSnapshots snapshots_of(std::shared_ptr<const agents::Scenario> sc
     for (std::size_t i = 0; i < capture.frames().size(); ++i)
       frames.emplace_back(capture.captions()[i], capture.frames()[i]);
     return frames;
+  };
+}
+
+// The report's link per sample episode: the same run (env, seed, model) as
+// snapshots_of, traced and turned into an efsim view page.
+render::EpisodeViewer viewer_of(const std::string& world_file) {
+  return [world_file](const std::string& env, std::uint64_t seed, const fs::path& model_file) {
+    debug::TraceRunArgs a;
+    a.world = world_file;
+    a.env = env;
+    a.seed = seed;
+    a.model = model_file.string();
+    return debug::view_page({{model_file.stem().string(), env + " seed " + std::to_string(seed), debug::run_traced(a).trace}});
   };
 }
 
@@ -131,6 +146,7 @@ void run(const Opts& o) {
     rep.results = o.out;
     rep.html = fs::path(o.out) / "report.html";
     rep.snapshots = snapshots_of(scenario);
+    rep.viewer = viewer_of(config.world_file.string());
     rep.snapshot_seed = config.first_trial_seed;
     report = render::write_report(rep).front();
   }
@@ -154,8 +170,10 @@ void run_report(const ReportOpts& o) {
   render::ReportOptions rep;
   rep.results = o.results;
   rep.html = o.out.empty() ? fs::path(o.results) / "report.html" : fs::path(o.out);
-  if (!o.world.empty())
+  if (!o.world.empty()) {
     rep.snapshots = snapshots_of(std::make_shared<const agents::Scenario>(worlds::load_world(o.world)));
+    rep.viewer = viewer_of(o.world);
+  }
   rep.snapshot_seed = o.seed;
   const auto files = render::write_report(rep);
   for (const auto& f : files) std::cout << f.string() << "\n";
