@@ -59,7 +59,8 @@ with cdp.Browser(width=1600, height=900) as b:
     p.goto("file://" + os.path.abspath(page_path))
     check(p.eval("document.body.dataset.ready") == "1", "the page did not finish its setup")
     load_ms = p.eval("efsimView.loadMs")
-    print(f"page {os.path.getsize(page_path) / 1024:.0f} KB, {len(steps)} steps, ready {load_ms:.0f} ms after navigation")
+    print(f"page {os.path.getsize(page_path) / 1024:.0f} KB, {len(steps)} steps, ready {load_ms:.0f} ms after navigation",
+          flush=True)
     check(p.requests == 1, f"the page requested {p.requests - 1} resource(s) besides itself")
     check(not p.errors, f"errors on load: {p.errors}")
 
@@ -102,15 +103,20 @@ with cdp.Browser(width=1600, height=900) as b:
     check(not p.eval("efsimView.state.playing"), "Space did not pause")
     check(not p.errors, f"errors while using the page: {p.errors}")
 
-    # Comparison: MODIA (prior) and always-go on the same seed.
-    go = os.path.join(work, "ep8_go.jsonl")
+    # Comparison: MODIA (prior) and always-go on the same seed of a dense,
+    # aggressive environment, where MODIA waits longer.
+    a_trace, go = os.path.join(work, "dense.jsonl"), os.path.join(work, "dense_go.jsonl")
     cmp_path = os.path.join(work, "cmp.html")
-    run("trace", "--world", world, "--env", "no-med-normal", "--seed", "8", "--policy", "always-go", "--out", go)
-    run("view", "--trace", trace, "--trace", go, "--label", "modia", "--label", "always-go", "--out", cmp_path)
+    for policy, path in (("modia", a_trace), ("always-go", go)):
+        run("trace", "--world", world, "--env", "no-high-aggressive", "--seed", "0", "--policy", policy, "--out", path)
+    run("view", "--trace", a_trace, "--trace", go, "--label", "modia", "--label", "always-go", "--out", cmp_path)
+    with open(a_trace) as f:
+        a_steps = [json.loads(line) for line in f if line.strip()][1:]
     with open(go) as f:
         go_steps = [json.loads(line) for line in f if line.strip()][1:]
-    first = next((i for i in range(min(len(steps), len(go_steps)))
-                  if steps[i]["ego"]["applied"] != go_steps[i]["ego"]["applied"]), min(len(steps), len(go_steps)))
+    first = next((i for i in range(min(len(a_steps), len(go_steps)))
+                  if a_steps[i]["ego"]["applied"] != go_steps[i]["ego"]["applied"]), None)
+    check(first is not None, "MODIA and always-go should differ on no-high-aggressive seed 0")
     q = b.new_page()
     q.goto("file://" + os.path.abspath(cmp_path))
     check(q.requests == 1 and not q.errors, f"comparison page: requests {q.requests}, errors {q.errors}")
