@@ -83,7 +83,7 @@ TEST_CASE("debug: the viewer's data matches the trace step by step (ego, rivals,
         CHECK(std::abs(j["vals"][3 * k + a].get<double>() - dc.values[a]) <= 0.005 + 1e-9);
       for (const auto& m : dc.marginals)
         for (std::size_t v = 0; v < m.values.size(); ++v)
-          CHECK(std::abs(j["marg"][m.factor][k][v].get<double>() - m.values[v].second) <= 0.0005 + 1e-12);
+          CHECK(std::abs(j["marg"][m.factor][k][v].get<int>() * 0.001 - m.values[v].second) <= 0.0005 + 1e-12);
       if (dc.observation) {
         REQUIRE(j["obs"][k].size() == dc.observation->size());
         for (std::size_t q = 0; q < dc.observation->size(); ++q) CHECK(j["obs"][k][q] == (*dc.observation)[q].second);

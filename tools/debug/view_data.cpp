@@ -169,7 +169,8 @@ json view_run_data(const ViewRun& run) {
           factors[m.factor] = names;
         }
         json ps = json::array();
-        for (const auto& [v, p] : m.values) ps.push_back(quantize(p, kViewProbabilityStep));
+        // Integers in units of kViewProbabilityStep (permille): "973" for 0.973.
+        for (const auto& [v, p] : m.values) ps.push_back(static_cast<int>(std::lround(p / kViewProbabilityStep)));
         j["marg"][m.factor].push_back(ps);
       }
       for (double v : d.values) j["vals"].push_back(quantize(v, kViewValueStep));

@@ -1,6 +1,7 @@
 // What an efsim view page embeds: one or two version-2 traces turned into
 // compact JSON (floats quantized: positions to 1 cm, angles to 1 mrad,
-// speeds to 1 cm/s, probabilities to 0.001, action values to 0.01), plus
+// speeds to 1 cm/s, probabilities to 0.001 — belief marginals as integer
+// permille — action values to 0.01), plus
 // the exact text `efsim explain --t` prints for every step and
 // `efsim explain --rival` prints for every rival with a DC, so the page's
 // side panel is the CLI's account, not a re-implementation of it.

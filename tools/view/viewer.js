@@ -9,7 +9,7 @@
 //          dec [rival id | -1 no DC | -2 stop-sign rule], vis, eye [x, y per step], sight ['01..' per step],
 //          rivals [[id, x, y, yaw, speed, perceived, ...] per step], rinfo {id: [l, w, behavior]},
 //          explain [text of `efsim explain --t` per step],
-//          dcs {id: {steps [i], perc '01..', obs [[value per obsfactors] | null], marg {factor: [[p...]]},
+//          dcs {id: {steps [i], perc '01..', obs [[value per obsfactors] | null], marg {factor: [[permille...]]},
 //                    vals [stop, edge, go per present step], want 'seg..'}},
 //          factors {factor: [value names]}, obsfactors [names], explain_rival {id: text},
 //          marks {release, line, end}}
@@ -327,6 +327,8 @@
     while (lo <= hi) { const m = (lo + hi) >> 1; if (dc.steps[m] === i) return m; if (dc.steps[m] < i) lo = m + 1; else hi = m - 1; }
     return -1;
   }
+  let panelKey = null;
+  const plotCache = new Map();  // (run, DC, factor) -> the stacked marginals, drawn once
   const esc = s => String(s).replace(/[&<>]/g, c => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c]);
   function panel() {
     const run = activeRun(), i = stepOf(run);
@@ -340,14 +342,19 @@
     }
     const id = state.rival;
     if (id === null || id === undefined) {
+      panelKey = null;
       $('dcview').innerHTML = '';
       $('explain-rival-id').textContent = '(no rival selected)';
       $('explain-rival').textContent = '';
       return;
     }
     const dc = run.dcs[id];
-    $('explain-rival-id').textContent = String(id);
-    $('explain-rival').textContent = dc ? run.explain_rival[id] : `rival ${id} never had a DC in this episode`;
+    const key = `${state.active}:${id}`;
+    if (panelKey !== key) {  // the long table only when the selection changes: playing stays cheap
+      panelKey = key;
+      $('explain-rival-id').textContent = String(id);
+      $('explain-rival').textContent = dc ? run.explain_rival[id] : `rival ${id} never had a DC in this episode`;
+    }
     let html = `<h2>Rival ${id}` + (run.rinfo[id] ? `, behavior ${esc(run.rinfo[id][2])}` : '') +
                (run.dec[i] === id ? ' — its DC decides this step' : '') + '</h2>';
     // Truth now.
@@ -381,27 +388,38 @@
         const names = run.factors[f];
         const cur = k >= 0 ? dc.marg[f][k] : null;
         html += `<div class="plotlabel">${esc(f)}` + names.map((v, q) =>
-          `<i style="background:${VALUE_COLOURS[q % VALUE_COLOURS.length]}"></i>${esc(v)}${cur ? ' ' + cur[q].toFixed(2) : ''}`).join('') +
+          `<i style="background:${VALUE_COLOURS[q % VALUE_COLOURS.length]}"></i>${esc(v)}${cur ? ' ' + (cur[q] / 1000).toFixed(2) : ''}`).join('') +
           `</div><canvas class="plot" data-factor="${esc(f)}" width="530" height="38"></canvas>`;
       }
     }
     $('dcview').innerHTML = html;
-    if (dc) for (const c of $('dcview').querySelectorAll('canvas.plot')) drawMarginal(c, run, dc, c.dataset.factor, i);
+    if (dc) for (const c of $('dcview').querySelectorAll('canvas.plot')) drawMarginal(c, run, id, dc, c.dataset.factor, i);
   }
   // Stacked marginals of one factor along the episode; blank where the DC
-  // did not exist; a black cursor at the current step.
-  function drawMarginal(c, run, dc, f, i) {
-    const ctx = c.getContext('2d'), W = c.width, H = c.height, w = W / nmax;
-    ctx.fillStyle = '#f0f0f0'; ctx.fillRect(0, 0, W, H);
-    dc.steps.forEach((st, k) => {
-      const ps = dc.marg[f][k];
-      let y = H;
-      ps.forEach((p, q) => {
-        ctx.fillStyle = VALUE_COLOURS[q % VALUE_COLOURS.length];
-        ctx.fillRect(st * w, y - p * H, Math.ceil(w), p * H + 0.5);
-        y -= p * H;
+  // did not exist (drawn once per DC and factor); a black cursor at the current step.
+  function drawMarginal(c, run, id, dc, f, i) {
+    const W = c.width, H = c.height, w = W / nmax;
+    const key = `${runs.indexOf(run)}:${id}:${f}`;
+    let img = plotCache.get(key);
+    if (!img) {
+      img = document.createElement('canvas');
+      img.width = W; img.height = H;
+      const g = img.getContext('2d');
+      g.fillStyle = '#f0f0f0'; g.fillRect(0, 0, W, H);
+      dc.steps.forEach((st, k) => {
+        const ps = dc.marg[f][k];
+        let y = H;
+        ps.forEach((pm, q) => {
+          const p = pm / 1000;
+          g.fillStyle = VALUE_COLOURS[q % VALUE_COLOURS.length];
+          g.fillRect(st * w, y - p * H, Math.ceil(w), p * H + 0.5);
+          y -= p * H;
+        });
       });
-    });
+      plotCache.set(key, img);
+    }
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
     ctx.fillStyle = C.black; ctx.fillRect(i * w, 0, Math.max(1.5, w), H);
   }
 
