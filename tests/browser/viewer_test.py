@@ -84,8 +84,6 @@ with cdp.Browser(width=1600, height=900) as b:
     check(got == want, f"rival panel differs from efsim explain --rival {rival}:\n--- page\n{got}\n--- cli\n{want}")
     plots = p.eval("document.querySelectorAll('#dcview canvas.plot').length")
     check(plots >= 4, f"{plots} belief plots for the selected DC, want one per factor")
-    if shot:
-        p.screenshot(shot)
 
     # Keyboard: one step back and forth, Shift+Right one second, End, play.
     p.key("ArrowLeft")
@@ -102,6 +100,21 @@ with cdp.Browser(width=1600, height=900) as b:
     p.key(" ", "Space")
     check(not p.eval("efsimView.state.playing"), "Space did not pause")
     check(not p.errors, f"errors while using the page: {p.errors}")
+
+    # The README's walk-through in two clicks: the collision mark at the end of
+    # the timeline, then the rival the ego hit (the one nearest to it there).
+    strip = p.eval("(() => { const r = document.querySelector('canvas.strip').getBoundingClientRect();"
+                   " return [r.right - 0.5 * r.width / efsimView.runs[0].n, r.top + r.height / 2]; })()")
+    p.click_at(*strip)
+    check(p.eval("efsimView.state.step") == len(steps) - 1, "clicking the end mark did not seek to the collision")
+    last = steps[-1]
+    hit = min(last["rivals"], key=lambda r: (r["x"] - last["ego"]["x"]) ** 2 + (r["y"] - last["ego"]["y"]) ** 2)["id"]
+    p.click_at(*p.eval(f"efsimView.rivalClientPoint({hit})"))
+    check(p.eval("efsimView.state.rival") == hit, f"clicking did not select rival {hit}, the one the ego hit")
+    check(p.eval("document.getElementById('explain-rival').textContent") ==
+          run("explain", "--trace", trace, "--rival", str(hit)), f"rival {hit}'s panel differs from efsim explain")
+    if shot:
+        p.screenshot(shot)
 
     # Comparison: MODIA (prior) and always-go on the same seed of a dense,
     # aggressive environment, where MODIA waits longer.

@@ -60,6 +60,15 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
     ++refs;
   }
   CHECK(refs == 7);  // 3 policy maps + 4 sample episodes (one per method)
+  // One efsim view page per sample episode, linked from the report.
+  int pages = 0;
+  for (std::size_t at = html.find("href=\""); at != std::string::npos; at = html.find("href=\"", at + 1)) {
+    const std::string ref = html.substr(at + 6, html.find('"', at + 6) - at - 6);
+    if (ref.find("episode_") == std::string::npos) continue;
+    CHECK_MESSAGE(read_text(res / ref).find("<script id=\"efsim-data\"") != std::string::npos, ref);
+    ++pages;
+  }
+  CHECK(pages == 4);
   CHECK(html.find("<svg") != std::string::npos);
   CHECK(html.find("Explicit training") != std::string::npos);
   // efsim report rewrites it from the results folder alone (no --world: no snapshots).
