@@ -14,7 +14,7 @@ std::string world() { return std::string("'") + EFSIM_SOURCE_DIR + "/worlds/t_in
 std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 }  // namespace
 
-TEST_CASE("view: an episode run here and its trace give the same page; two traces compare") {
+TEST_CASE("view: an episode run here and its trace give the same page, and two traces compare") {
   TempDir d;
   const auto direct = run_efsim("view --world " + world() + " --env no-med-normal --seed 8 --out " + q(d / "a.html"));
   REQUIRE_MESSAGE(direct.status == 0, direct.err);
