@@ -40,6 +40,7 @@
     const m = run.meta;
     label.textContent = (run.label ? run.label + ': ' : '') + `${m.env} seed ${m.seed}, ${m.policy}` +
       (m.model ? ` (${m.model})` : ' (prior)') + ` → ${m.outcome} after ${m.total_time.toFixed(2)} s`;
+    label.title = label.textContent;
     div.append(canvas, label);
     $('scenes').append(div);
     const j = run.geo.junction;
@@ -273,12 +274,13 @@
     mark(run.marks.line, 'L', C.black);
     const endcol = run.marks.end === 'collision' ? C.vermillion : run.marks.end === 'goal' ? C.green : C.grey;
     ctx.fillStyle = endcol;
-    const ex = (run.n - 0.5) * w;
+    const ex = Math.min((run.n - 0.5) * w, r.width - 8);
     ctx.beginPath(); ctx.moveTo(ex, h / 2 - 7); ctx.lineTo(ex + 7, h / 2); ctx.lineTo(ex, h / 2 + 7); ctx.lineTo(ex - 7, h / 2); ctx.fill();
     ctx.strokeStyle = C.black; ctx.lineWidth = 1; ctx.stroke();
     if (DATA.first_diff !== undefined && DATA.first_diff >= 0) {
       ctx.strokeStyle = C.purple; ctx.lineWidth = 2; ctx.setLineDash([3, 2]);
       ctx.beginPath(); ctx.moveTo(DATA.first_diff * w + 1, 0); ctx.lineTo(DATA.first_diff * w + 1, h); ctx.stroke(); ctx.setLineDash([]);
+      ctx.fillStyle = C.purple; ctx.fillText('≠', DATA.first_diff * w - 9, 9);
     }
     ctx.strokeStyle = C.black; ctx.lineWidth = 2;
     ctx.strokeRect(state.step * w, 1, Math.max(2, w), h - 2);
