@@ -253,3 +253,27 @@ TEST_CASE("debug: the page inlines exactly the data, with no marker left and not
   CHECK_THROWS_WITH_AS(view_data({}), "view: give one or two traces (got 0)", std::invalid_argument);
   CHECK_THROWS_WITH_AS(view_data({runs[0], runs[0], runs[1]}), "view: give one or two traces (got 3)", std::invalid_argument);
 }
+
+TEST_CASE("debug: the stop-sign hold is the stand-still at the line just before the release") {
+  const auto& t = dense().trace;
+  const auto scenario = worlds::load_world(std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml");
+  CHECK(t.header->stop_hold_s == scenario.modia.stop_hold_s);
+  const auto hold = stop_hold_steps(t);
+  REQUIRE(hold);
+  const auto [first, last] = *hold;
+  CHECK(last - first + 1 == static_cast<int>(std::lround(scenario.modia.stop_hold_s / t.header->dt)));
+  CHECK_FALSE(t.steps[static_cast<std::size_t>(last)].released);
+  CHECK(t.steps[static_cast<std::size_t>(last) + 1].released);
+  for (int i = first; i <= last; ++i) {
+    CAPTURE(i);
+    CHECK(t.steps[static_cast<std::size_t>(i)].speed < scenario.ego.stopped_speed_mps);  // standing
+    CHECK(t.steps[static_cast<std::size_t>(i)].decided_by.reason == planner::DecisionReason::stop_sign_rule);
+  }
+  // The step before the hold was still moving (or the hold started the episode).
+  if (first > 0) CHECK(t.steps[static_cast<std::size_t>(first) - 1].speed >= scenario.ego.stopped_speed_mps);
+  const json d = view_run_data({"", "mem", t});
+  CHECK(d["marks"]["hold"] == json::array({first, last}));
+  Trace never = t;
+  for (auto& s : never.steps) s.released = false;
+  CHECK_FALSE(stop_hold_steps(never));
+}

@@ -224,6 +224,7 @@ TraceHeader parse_header(const LineContext& c, const nlohmann::ordered_json& j) 
   h.total_time = number(c, j, "total_time");
   h.dt = number(c, j, "dt");
   if (!(h.dt > 0)) c.fail("field 'dt' must be > 0");
+  h.stop_hold_s = number(c, j, "stop_hold_s");
   const auto& g = field(c, j, "geometry", "");
   const std::string gw = "geometry";
   const auto& lanes = array_field(c, g, "lanes", gw);
@@ -306,6 +307,7 @@ std::string trace_header_line(const TraceHeader& h) {
   out["outcome"] = h.outcome;
   out["total_time"] = h.total_time;
   out["dt"] = h.dt;
+  out["stop_hold_s"] = h.stop_hold_s;
   out["geometry"] = g;
   return out.dump();
 }

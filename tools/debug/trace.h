@@ -6,7 +6,7 @@
 //
 // Trace format version 2 (written since efsim view): the first line is a
 // header {"efsim_trace": 2, world, env, seed, policy, model, outcome,
-// total_time, dt, geometry {...}} with the static scene (lanes, stop line,
+// total_time, dt, stop_hold_s, geometry {...}} with the static scene (lanes, stop line,
 // junction box, occluders, ego route and size, sight sample points), and
 // every step line also carries the ground truth the viewer draws: "rivals"
 // (true poses, sizes, speeds, behaviors after the step), "eye" (the ego's
@@ -67,6 +67,7 @@ struct TraceHeader {
   std::string outcome;     // goal | collision | deadlock | timeout
   double total_time = 0;   // s
   double dt = 0;           // s, one planner step
+  double stop_hold_s = 0;  // s the ego must stand at the stop line before the release
   TraceGeometry geometry;
 };
 

@@ -20,6 +20,7 @@ TraceHeader trace_header(const agents::Scenario& sc, const agents::EnvSelection&
   h.outcome = agents::outcome_name(result.outcome);
   h.total_time = result.metrics.total_time;
   h.dt = sc.episode.dt_s;
+  h.stop_hold_s = sc.modia.stop_hold_s;
   const sim::StaticScene scene = agents::static_scene(sc, env.visibility);
   h.geometry.lanes = scene.lanes;
   h.geometry.stop_line_a = scene.stop_line_a;

@@ -57,6 +57,18 @@ int line_crossing_step(const Trace& trace) {
   return -1;
 }
 
+std::optional<std::pair<int, int>> stop_hold_steps(const Trace& trace) {
+  if (!trace.header) return std::nullopt;
+  for (std::size_t i = 0; i < trace.steps.size(); ++i) {
+    if (!trace.steps[i].released) continue;
+    // The release happens during step i - 1, after stop_hold_s of standing.
+    const int n = static_cast<int>(std::lround(trace.header->stop_hold_s / trace.header->dt));
+    const int last = static_cast<int>(i) - 1;
+    return std::make_pair(std::max(0, last - n + 1), last);
+  }
+  return std::nullopt;
+}
+
 int first_differing_step(const Trace& a, const Trace& b) {
   const std::size_t n = std::min(a.steps.size(), b.steps.size());
   for (std::size_t i = 0; i < n; ++i)
@@ -195,7 +207,11 @@ json view_run_data(const ViewRun& run) {
   int release = -1;
   for (std::size_t i = 0; i < steps.size() && release < 0; ++i)
     if (steps[i].released) release = static_cast<int>(i);
-  out["marks"] = {{"release", release}, {"line", line_crossing_step(run.trace)}, {"end", h.outcome}};
+  const auto hold = stop_hold_steps(run.trace);
+  out["marks"] = {{"release", release},
+                  {"hold", hold ? json::array({hold->first, hold->second}) : json(nullptr)},
+                  {"line", line_crossing_step(run.trace)},
+                  {"end", h.outcome}};
   return out;
 }
 

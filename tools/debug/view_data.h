@@ -6,7 +6,9 @@
 // `efsim explain --rival` prints for every rival with a DC, so the page's
 // side panel is the CLI's account, not a re-implementation of it.
 #pragma once
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +36,10 @@ double quantize(double x, double step);
 // The first step at which the ego's front bumper is past the stop line (on
 // the far side from where the episode started); -1 when it never crosses.
 int line_crossing_step(const Trace& trace);
+// The stop-sign hold: the steps [first, last] the ego stood at the line
+// before the release (the stop_hold_s / dt steps before the first released
+// step); nullopt when it was never released.
+std::optional<std::pair<int, int>> stop_hold_steps(const Trace& trace);
 // The first step index at which the two runs' applied actions differ; when
 // one run is a prefix of the other, the shorter one's length; -1 when they
 // are the same length and agree at every step.

@@ -12,7 +12,7 @@
 //          dcs {id: {steps [i], perc '01..', obs [[value per obsfactors] | null], marg {factor: [[permille...]]},
 //                    vals [stop, edge, go per present step], want 'seg..'}},
 //          factors {factor: [value names]}, obsfactors [names], explain_rival {id: text},
-//          marks {release, line, end}}
+//          marks {release, hold [first, last] | null, line, end}}
 'use strict';
 (function () {
   const t0 = performance.now();
@@ -243,7 +243,7 @@
     }
     const c = document.createElement('canvas');
     c.className = 'strip';
-    c.title = 'applied action per step; hatched: the stop-sign rule holds; R release, L line crossed, ' +
+    c.title = 'applied action per step; lighter: the stop-sign rule decides; black bar: the hold at the line; R release, L line crossed, ' +
               '◆ the end (collision / goal / deadlock / timeout)' + (runs.length > 1 ? '; dashed: first differing action' : '');
     c.addEventListener('click', ev => {
       const r = c.getBoundingClientRect();
@@ -270,6 +270,10 @@
       ctx.fillStyle = col; ctx.fillRect(i * w, 0, 2, h);
       ctx.fillStyle = C.black; ctx.fillText(txt, i * w + 3, 9);
     };
+    if (run.marks.hold) {  // the stand-still at the stop line: a black bar under the strip
+      const [a, z] = run.marks.hold;
+      ctx.fillStyle = C.black; ctx.fillRect(a * w, h - 5, (z - a + 1) * w, 4);
+    }
     mark(run.marks.release, 'R', C.black);
     mark(run.marks.line, 'L', C.black);
     const endcol = run.marks.end === 'collision' ? C.vermillion : run.marks.end === 'goal' ? C.green : C.grey;
