@@ -83,3 +83,10 @@ add_executable(test_planner_portable_lanes ${PROJECT_SOURCE_DIR}/planner/belief.
 target_compile_definitions(test_planner_portable_lanes PRIVATE EFSIM_PORTABLE_LANES)
 target_link_libraries(test_planner_portable_lanes PRIVATE efsim_planner doctest::doctest)
 doctest_discover_tests(test_planner_portable_lanes TEST_PREFIX "planner (portable lanes): ")
+
+# The episode viewer in a real browser (headless Debian Chromium over the
+# DevTools pipe, tests/browser/cdp.py); exits 77 (skipped) without Chromium.
+set(EFSIM_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with Debian's modules, for the browser tests")
+add_test(NAME "browser: viewer" COMMAND ${EFSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.py
+         $<TARGET_FILE:efsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser_viewer)
+set_tests_properties("browser: viewer" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
