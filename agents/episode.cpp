@@ -173,12 +173,15 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
     res.metrics.discomfort += std::abs(ego.accel()) * dt;
     double nearest = std::numeric_limits<double>::infinity();
     bool collided = false;
+    int collided_with = -1;  // for the observer: which rival (the first in traffic order)
     for (const auto& r : traffic.rivals()) {
       const double d = (r.box.pose.p - ego_box.pose.p).norm();
       nearest = std::min(nearest, d);
       if (d < 0.5 * (r.box.length + ego_box.length) + 0.5 * (r.box.width + ego_box.width) &&
-          sim::overlaps(r.box, ego_box))
+          sim::overlaps(r.box, ego_box)) {
+        if (!collided) collided_with = r.id;
         collided = true;
+      }
     }
     min_dist = std::min(min_dist, nearest);
 
@@ -239,6 +242,7 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
       v.released = released;
       v.applied = applied;
       v.traffic = &traffic;
+      v.collided_with = collided_with;
       observer->on_step(v);
     }
     prev = applied;

@@ -75,6 +75,10 @@ struct StepView {
   bool released = false;                     // stop-sign rule released before this step
   planner::Action applied = planner::Action::stop;  // what the ego actually did this step
   const Traffic* traffic = nullptr;          // rivals after the step (routes, progress, what they react to)
+  // The rival whose box overlaps the ego's after this step, -1 = none. When
+  // set, this is the last step (the episode ends in a collision), so an
+  // observer can mark it and render the colliding step itself.
+  int collided_with = -1;
 };
 
 struct StepObserver {

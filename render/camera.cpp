@@ -81,7 +81,7 @@ Pixel Camera::project(Vec3 p) const {
   px.in_front = cw > 0;
   const double w = std::abs(cw) < 1e-12 ? 1e-12 : cw;
   px.x = (cx / w + 1) * 0.5 * width;
-  px.y = (1 - cy / w) * 0.5 * height;  // GL's window y is bottom-up; images are top-down
+  px.y = top + (1 - cy / w) * 0.5 * height;  // GL's window y is bottom-up; images are top-down
   px.depth = cz / w;
   return px;
 }

@@ -30,7 +30,8 @@ struct Pixel {
 
 struct Camera {
   Mat4 view_proj{};
-  int width = 0, height = 0;
+  int width = 0, height = 0;  // the viewport the scene is drawn into
+  int top = 0;                // image rows above the viewport (a header strip): added to pixel y
   Pixel project(Vec3 world) const;
   Pixel project(sim::Vec2 ground) const { return project(Vec3{ground.x, ground.y, 0}); }
 };

@@ -95,11 +95,20 @@ void Image::blit(const Image& src, int x, int y) {
 Image Image::scaled(int w, int h) const {
   Image out(w, h);
   for (int y = 0; y < h; ++y) {
-    const int sy = std::min(height - 1, static_cast<int>((y + 0.5) * height / h));
+    // Source rows [sy0, sy1) and columns [sx0, sx1) map onto this pixel; at
+    // least one each (growing repeats the nearest).
+    const int sy0 = std::min(height - 1, static_cast<int>(static_cast<long long>(y) * height / h));
+    const int sy1 = std::max(sy0 + 1, static_cast<int>(static_cast<long long>(y + 1) * height / h));
     for (int x = 0; x < w; ++x) {
-      const int sx = std::min(width - 1, static_cast<int>((x + 0.5) * width / w));
-      std::memcpy(&out.rgba[(static_cast<std::size_t>(y) * w + x) * 4],
-                  &rgba[(static_cast<std::size_t>(sy) * width + sx) * 4], 4);
+      const int sx0 = std::min(width - 1, static_cast<int>(static_cast<long long>(x) * width / w));
+      const int sx1 = std::max(sx0 + 1, static_cast<int>(static_cast<long long>(x + 1) * width / w));
+      unsigned sum[4] = {0, 0, 0, 0};
+      for (int sy = sy0; sy < std::min(sy1, height); ++sy)
+        for (int sx = sx0; sx < std::min(sx1, width); ++sx)
+          for (int c = 0; c < 4; ++c) sum[c] += rgba[(static_cast<std::size_t>(sy) * width + sx) * 4 + c];
+      const unsigned n = static_cast<unsigned>((std::min(sy1, height) - sy0) * (std::min(sx1, width) - sx0));
+      for (int c = 0; c < 4; ++c)
+        out.rgba[(static_cast<std::size_t>(y) * w + x) * 4 + c] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
     }
   }
   return out;
@@ -164,26 +173,47 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   planner::write_file_atomic(path, text);
 }
 
+std::vector<std::size_t> contact_sheet_picks(std::size_t n, int max_frames) {
+  std::vector<std::size_t> picks;
+  if (n == 0 || max_frames <= 0) return picks;
+  const std::size_t m = std::min<std::size_t>(n, static_cast<std::size_t>(max_frames));
+  if (m == 1) return {0};
+  for (std::size_t k = 0; k < m; ++k) picks.push_back((k * (n - 1) + (m - 1) / 2) / (m - 1));
+  return picks;
+}
+
 Image contact_sheet(const std::vector<Image>& frames, const std::vector<std::string>& captions,
                     const ContactSheetOptions& o) {
   if (frames.empty()) throw std::invalid_argument("contact_sheet: no frames");
   if (captions.size() != frames.size())
     throw std::invalid_argument("contact_sheet: " + std::to_string(captions.size()) +
                                 " captions for " + std::to_string(frames.size()) + " frames");
-  if (o.columns <= 0 || o.thumb_width <= 0)
-    throw std::invalid_argument("contact_sheet: columns and thumb_width must be positive");
-  const int cols = std::min<int>(o.columns, static_cast<int>(frames.size()));
-  const int rows = (static_cast<int>(frames.size()) + cols - 1) / cols;
+  if (o.columns <= 0 || o.thumb_width <= 0 || o.max_frames <= 0 || o.caption_size <= 0 ||
+      o.header_size <= 0)
+    throw std::invalid_argument(
+        "contact_sheet: columns, thumb_width, max_frames, caption_size and header_size must be positive");
+  const Font font;
+  const auto picks = contact_sheet_picks(frames.size(), o.max_frames);
+  std::string header = o.header;
+  if (picks.size() < frames.size())
+    header += std::string(header.empty() ? "" : "   ") + std::to_string(picks.size()) + " of " +
+              std::to_string(frames.size()) + " frames, evenly spaced";
+  const int n = static_cast<int>(picks.size());
+  const int cols = std::min(o.columns, n);
+  const int rows = (n + cols - 1) / cols;
   const int tw = o.thumb_width;
   const int th = std::max(1, static_cast<int>(std::lround(
                                  static_cast<double>(frames[0].height) * tw / frames[0].width)));
-  const int cell_w = tw + o.margin, cell_h = th + o.caption_height + o.margin;
-  Image sheet(cols * cell_w + o.margin, rows * cell_h + o.margin, o.background);
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const int c = static_cast<int>(i) % cols, r = static_cast<int>(i) / cols;
-    const int x = o.margin + c * cell_w, y = o.margin + r * cell_h;
-    sheet.blit(frames[i].scaled(tw, th), x, y);
-    draw_text(sheet, x, y + th + 4, captions[i], o.caption_colour, 2);
+  const int caption_h = font.line_height(o.caption_size) + 4;
+  const int header_h = header.empty() ? 0 : font.line_height(o.header_size) + o.margin;
+  const int cell_w = tw + o.margin, cell_h = th + caption_h + o.margin;
+  Image sheet(cols * cell_w + o.margin, header_h + rows * cell_h + o.margin, o.background);
+  if (!header.empty()) font.draw(sheet, o.margin, o.margin, header, o.caption_colour, o.header_size);
+  for (int i = 0; i < n; ++i) {
+    const int c = i % cols, r = i / cols;
+    const int x = o.margin + c * cell_w, y = header_h + o.margin + r * cell_h;
+    sheet.blit(frames[picks[i]].scaled(tw, th), x, y);
+    font.draw(sheet, x, y + th + 2, captions[picks[i]], o.caption_colour, o.caption_size);
   }
   return sheet;
 }

@@ -83,7 +83,12 @@ Image draw_policy_map(const PolicyMap& map, const PolicyMapOptions& o, const Pol
     }
   }
   img.draw_rect(L.left - 1, L.top - 1, L.plot_width + 2, L.plot_height + 2, ink);
-  const int s = 2;
+  const Font font;
+  const int s = 16;  // font pixel size
+  const auto measure_text = [&](const std::string& t, int px) { return font.measure(t, px); };
+  const auto draw_text = [&](Image& im, int x, int y, const std::string& t, Rgba c, int px) {
+    font.draw(im, x, y, t, c, px);
+  };
   // x axis: the four rival positions at x = 1..4.
   const char* pos[] = {"before", "at", "inside", "after"};
   for (int k = 0; k < 4; ++k) {

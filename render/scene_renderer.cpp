@@ -53,7 +53,12 @@ Rgba body_colour(const sim::BodySnapshot& b) {
 namespace {
 
 // Layer heights (m) keep coplanar ground markings from z-fighting.
-constexpr double kRoadZ = 0.02, kMarkZ = 0.04, kJunctionZ = 0.05, kRouteZ = 0.06, kRayZ = 0.3;
+constexpr double kRoadZ = 0.02, kMarkZ = 0.04, kJunctionZ = 0.05, kRouteZ = 0.06, kShadeZ = 0.08,
+                 kRayZ = 0.3, kPointZ = 0.32;
+// Shadows reach this far (m) from the eye: past any frame the views draw.
+constexpr double kShadowReach = 600;
+// Hidden road sample points: a black square this wide (m) in a white one.
+constexpr double kHiddenPoint = 0.6, kHiddenPointRing = 0.25;
 constexpr double kEdgeWidth = 0.15, kStopLineWidth = 0.5, kJunctionLineWidth = 0.3,
                  kRouteWidth = 0.35;
 // Rings (m beyond the footprint): perceived rivals white; the ego white inside black.
@@ -169,7 +174,48 @@ void lane_edges(Batch& tri, const sim::LaneSnapshot& lane, const sim::OrientedBo
   }
 }
 
+// A dashed polyline: 2 m dashes, 1.5 m gaps, continuing across vertices.
+void dashed(Batch& tri, const std::vector<sim::Vec2>& pts, double width, double z, Rgba col) {
+  constexpr double dash = 2.0, gap = 1.5;
+  double phase = 0;  // distance into the current dash+gap period
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const sim::Vec2 d = pts[i + 1] - pts[i];
+    const double len = d.norm();
+    if (len < 1e-9) continue;
+    double s = 0;
+    while (s < len) {
+      const bool on = phase < dash;
+      const double step = std::min(len - s, on ? dash - phase : dash + gap - phase);
+      if (on) tri.strip(pts[i] + d * (s / len), pts[i] + d * ((s + step) / len), width, z, col);
+      s += step;
+      phase = std::fmod(phase + step, dash + gap);
+    }
+  }
+}
+
 }  // namespace
+
+std::vector<sim::Vec2> shadow_polygon(const sim::OrientedBox& b, sim::Vec2 eye, double reach) {
+  if (inside_box(b, eye)) return {};
+  const auto c = b.corners();
+  // Angles of the corners seen from the eye, measured from the direction to
+  // the centre (so they never wrap around ±π for a box the eye is outside of).
+  const sim::Vec2 d0 = b.pose.p - eye;
+  int lo = 0, hi = 0;
+  double amin = 1e9, amax = -1e9;
+  for (int i = 0; i < 4; ++i) {
+    const sim::Vec2 v = c[i] - eye;
+    const double a = std::atan2(d0.x * v.y - d0.y * v.x, d0.dot(v));
+    if (a < amin) amin = a, lo = i;
+    if (a > amax) amax = a, hi = i;
+  }
+  const auto out = [&](sim::Vec2 p) {
+    const sim::Vec2 v = p - eye;
+    const double n = v.norm();
+    return n < 1e-9 ? p : eye + v * (reach / n);
+  };
+  return {c[lo], out(c[lo]), out(c[hi]), c[hi]};
+}
 
 SceneRenderer::SceneRenderer(int width, int height) : ctx_(width, height) {}
 
@@ -183,33 +229,70 @@ const sim::BodySnapshot* find_ego(const sim::Snapshot& snap) {
 
 Camera SceneRenderer::camera(const sim::StaticScene& scene, const sim::Snapshot& snap,
                              const FrameOptions& o) {
+  return camera(scene, snap, o, 0, o.height);
+}
+
+Camera SceneRenderer::camera(const sim::StaticScene& scene, const sim::Snapshot& snap,
+                             const FrameOptions& o, int top, int height) {
   const sim::BodySnapshot* ego = find_ego(snap);
+  Camera cam;
   if (o.view == View::topdown) {
     const double extent = o.extent > 0 ? o.extent : scene.extent;
-    const sim::Vec2 half = topdown_half_size(extent, o.width, o.height);
-    // Centred on the junction, shifted only as far as it takes to keep the
-    // ego kEgoFrameMargin inside the frame (e.g. far down the stem at t = 0).
+    const sim::Vec2 half = topdown_half_size(extent, o.width, height);
     sim::Vec2 c = scene.junction.pose.p;
+    // What is worth showing: the roads and the occluders (grown by the
+    // margin). Along an axis where that is shorter than the view, centre on
+    // the junction but slide so no edge shows more than the margin beyond it
+    // (a T-junction's empty north); where it is longer, stay on the junction.
+    double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+    const auto grow = [&](sim::Vec2 p, double r) {
+      x0 = std::min(x0, p.x - r), x1 = std::max(x1, p.x + r);
+      y0 = std::min(y0, p.y - r), y1 = std::max(y1, p.y + r);
+    };
+    for (const auto& lane : scene.lanes)
+      for (const auto& p : lane.centerline) grow(p, lane.width / 2);
+    for (const auto& b : scene.occluders)
+      for (const auto& p : b.box.corners()) grow(p, 0);
+    for (const auto& p : scene.junction.corners()) grow(p, 0);
+    x0 -= o.frame_margin, y0 -= o.frame_margin, x1 += o.frame_margin, y1 += o.frame_margin;
+    const auto slide = [](double centre, double h, double lo, double hi) {
+      if (hi - lo <= 2 * h) {  // content narrower than the view: keep it all in, junction-centred if possible
+        if (centre + h > hi) centre = std::max(hi - h, (lo + hi) / 2);
+        if (centre - h < lo) centre = std::min(lo + h, (lo + hi) / 2);
+        return centre;
+      }
+      return std::clamp(centre, lo + h, hi - h);  // longer: no edge beyond the content
+    };
+    c.x = slide(c.x, half.x, x0, x1);
+    c.y = slide(c.y, half.y, y0, y1);
+    // Then only as far as it takes to keep the ego kEgoFrameMargin inside
+    // the frame (e.g. far down the stem at t = 0).
     if (ego) {
       const sim::Vec2 e = ego->box.pose.p;
       const double mx = std::min(kEgoFrameMargin, half.x / 2), my = std::min(kEgoFrameMargin, half.y / 2);
       c.x = std::clamp(c.x, e.x - half.x + mx, e.x + half.x - mx);
       c.y = std::clamp(c.y, e.y - half.y + my, e.y + half.y - my);
     }
-    return topdown_camera(c, extent, o.width, o.height);
+    cam = topdown_camera(c, extent, o.width, height);
+  } else {
+    if (!ego) throw std::invalid_argument("chase view: the snapshot has no ego vehicle");
+    cam = chase_camera(ego->box.pose, o.width, height, o.chase);
   }
-  if (!ego) throw std::invalid_argument("chase view: the snapshot has no ego vehicle");
-  return chase_camera(ego->box.pose, o.width, o.height, o.chase);
+  cam.top = top;
+  return cam;
 }
 
 void SceneRenderer::draw_gl(const sim::StaticScene& scene, const sim::Snapshot& snap,
-                            const FrameOptions& o, const Camera& cam) {
+                            const FrameOptions& o, const Camera& cam, int bottom) {
   tri_xyz_.clear();
   tri_rgba_.clear();
   line_xyz_.clear();
   line_rgba_.clear();
   Batch tri{tri_xyz_, tri_rgba_};
   Batch lines{line_xyz_, line_rgba_};
+  fade_xyz_.clear();
+  fade_rgba_.clear();
+  Batch fade{fade_xyz_, fade_rgba_};
 
   const sim::Vec2 c = scene.junction.pose.p;
   if (o.view == View::chase) {
@@ -229,7 +312,7 @@ void SceneRenderer::draw_gl(const sim::StaticScene& scene, const sim::Snapshot& 
   }
   for (const auto& lane : scene.lanes) lane_edges(tri, lane, scene.junction);
   tri.strip(scene.stop_line_a, scene.stop_line_b, kStopLineWidth, kJunctionZ, colours::stop_line);
-  if (o.overlays.route) tri.polyline(scene.ego_route, kRouteWidth, kRouteZ, colours::route, true);
+  if (o.overlays.route) dashed(tri, scene.ego_route, kRouteWidth, kRouteZ, colours::route);
 
   for (const auto& b : scene.occluders) tri.box(b.box, b.height, body_colour(b), false);
   ego_xyz_.clear();
@@ -248,16 +331,44 @@ void SceneRenderer::draw_gl(const sim::StaticScene& scene, const sim::Snapshot& 
     tri.box(v.box, v.height, body_colour(v), true);
   }
 
+  // Translucent layers, drawn after the opaque ones with blending.
+  shade_xyz_.clear();
+  shade_rgba_.clear();
+  Batch shade{shade_xyz_, shade_rgba_};
+  const std::optional<sim::Vec2> eye = o.eye ? o.eye
+                                     : snap.rays.empty() ? std::nullopt
+                                                         : std::optional<sim::Vec2>(snap.rays.front().from);
+  if (o.hidden_region && eye)
+    for (const auto& b : scene.occluders) {
+      const auto poly = shadow_polygon(b.box, *eye, kShadowReach);
+      if (poly.size() == 4)
+        shade.quad({poly[0].x, poly[0].y, kShadeZ}, {poly[1].x, poly[1].y, kShadeZ},
+                   {poly[2].x, poly[2].y, kShadeZ}, {poly[3].x, poly[3].y, kShadeZ}, colours::hidden);
+    }
   if (o.overlays.rays)
     for (const auto& r : snap.rays) {
       const sim::Vec2 end = r.blocked ? r.hit : r.to;
       const Rgba col = r.blocked ? colours::ray_blocked : colours::ray_clear;
       lines.vertex(r.from.x, r.from.y, kRayZ, col);
       lines.vertex(end.x, end.y, kRayZ, col);
+      if (r.blocked) {  // faded past the hit, so the hidden stretch shows where it aimed
+        fade.vertex(r.hit.x, r.hit.y, kRayZ, colours::ray_blocked_beyond);
+        fade.vertex(r.to.x, r.to.y, kRayZ, colours::ray_blocked_beyond);
+      }
     }
+  if (o.hidden_region)
+    for (const auto& r : snap.rays)
+      if (r.blocked) {
+        const auto square = [&](double half, Rgba col, double z) {
+          tri.quad({r.to.x - half, r.to.y - half, z}, {r.to.x + half, r.to.y - half, z},
+                   {r.to.x + half, r.to.y + half, z}, {r.to.x - half, r.to.y + half, z}, col);
+        };
+        square(kHiddenPoint / 2 + kHiddenPointRing, colours::text, kPointZ);
+        square(kHiddenPoint / 2, colours::hidden_point, kPointZ + 0.01);
+      }
 
   ctx_.make_current();
-  glViewport(0, 0, cam.width, cam.height);
+  glViewport(0, bottom, cam.width, cam.height);  // GL rows count from the bottom: above the legend strip
   const Rgba clear = o.view == View::chase ? colours::sky : colours::background;
   glClearColor(clear.r / 255.f, clear.g / 255.f, clear.b / 255.f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -284,6 +395,24 @@ void SceneRenderer::draw_gl(const sim::StaticScene& scene, const sim::Snapshot& 
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, line_rgba_.data());
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(line_xyz_.size() / 3));
   }
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  if (!shade_xyz_.empty()) {
+    // GL_LESS at one height: where shadows overlap the second fails the
+    // depth test, so the shade is applied once per pixel (one known colour).
+    glDepthFunc(GL_LESS);
+    glVertexPointer(3, GL_FLOAT, 0, shade_xyz_.data());
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, shade_rgba_.data());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(shade_xyz_.size() / 3));
+    glDepthFunc(GL_LEQUAL);
+  }
+  if (!fade_xyz_.empty()) {
+    glLineWidth(2.f);
+    glVertexPointer(3, GL_FLOAT, 0, fade_xyz_.data());
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, fade_rgba_.data());
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(fade_xyz_.size() / 3));
+  }
+  glDisable(GL_BLEND);
   if (!ego_xyz_.empty()) {
     // Over everything (rays, badges' rivals, buildings in a chase view), but
     // still depth-tested against itself so its own faces sort.
@@ -313,7 +442,7 @@ Rgba action_colour(const std::string& a) {
   if (a == "stop") return colours::action_stop;
   if (a == "edge") return colours::action_edge;
   if (a == "go") return colours::action_go;
-  return {120, 120, 120, 255};
+  return colours::unknown_action;
 }
 
 struct Rect {
@@ -352,14 +481,16 @@ struct LegendEntry {
   bool ring = false;  // swatch drawn with a white ring (perceived / deciding)
 };
 
-std::vector<LegendEntry> legend_entries(const FrameOptions& o) {
+std::vector<LegendEntry> legend_entries(const FrameOptions& o, bool shaded, bool hidden_points) {
   std::vector<LegendEntry> e = {{colours::ego, "ego", true},
                                 {colours::rival_cautious, "cautious"},
                                 {colours::rival_normal, "normal"},
                                 {colours::rival_aggressive, "aggressive"},
-                                {{120, 120, 120, 255}, "perceived", true},
+                                {colours::unknown_action, "perceived", true},
                                 {colours::parked_car, "parked car"},
                                 {colours::building, "building"}};
+  if (shaded) e.push_back({colours::hidden_over(colours::background), "hidden from the ego"});
+  if (hidden_points) e.push_back({colours::hidden_point, "hidden road point", true});
   if (o.overlays.rays) {
     e.push_back({colours::ray_clear, "ray clear"});
     e.push_back({colours::ray_blocked, "ray blocked"});
@@ -369,7 +500,7 @@ std::vector<LegendEntry> legend_entries(const FrameOptions& o) {
     e.push_back({colours::action_stop, "DC wants stop"});
     e.push_back({colours::action_edge, "edge"});
     e.push_back({colours::action_go, "go"});
-    e.push_back({{120, 120, 120, 255}, "deciding DC", true});
+    e.push_back({colours::unknown_action, "deciding DC", true});
   }
   return e;
 }
@@ -383,13 +514,33 @@ struct LegendLayout {
   std::vector<LegendItem> items;
 };
 
-LegendLayout layout_legend(const FrameOptions& o) {
-  const int s = o.text_scale, pad = 2 * s, sw = (kCellHeight - 1) * s, gap = 7 * s;
-  const int line = (kCellHeight + 2) * s, x_min = 4 + pad, x_max = o.width - 4 - pad;
+// Text metrics of one frame: the font, its pixel size and a spacing unit
+// (pads, gaps, line widths) that grows with it.
+struct TextStyle {
+  const Font& font;
+  int px = 18;
+  int s = 2;
+  TextStyle(const Font& f, const FrameOptions& o)
+      : font(f), px(o.text_size > 0 ? o.text_size : text_size_for(o.width, o.height)), s(std::max(1, px / 9)) {}
+  TextSize measure(const std::string& t) const { return font.measure(t, px); }
+};
+
+std::vector<LegendEntry> legend_entries(const sim::StaticScene& scene, const sim::Snapshot& snap,
+                                        const FrameOptions& o) {
+  const bool shaded = o.hidden_region && !scene.occluders.empty() && (o.eye || !snap.rays.empty());
+  const bool points = o.hidden_region && std::any_of(snap.rays.begin(), snap.rays.end(),
+                                                     [](const auto& r) { return r.blocked; });
+  return legend_entries(o, shaded, points);
+}
+
+LegendLayout layout_legend(const sim::StaticScene& scene, const sim::Snapshot& snap,
+                           const FrameOptions& o, const TextStyle& ts) {
+  const int s = ts.s, pad = 2 * s, sw = ts.font.line_height(ts.px) - 2 * s, gap = 7 * s;
+  const int line = ts.font.line_height(ts.px) + 2 * s, x_min = 4 + pad, x_max = o.width - 4 - pad;
   LegendLayout l;
   int x = x_min, row = 0, widest = 0;
-  for (const auto& e : legend_entries(o)) {
-    const int w = sw + s * 2 + measure_text(e.name, s).width;
+  for (const auto& e : legend_entries(scene, snap, o)) {
+    const int w = sw + s * 2 + ts.measure(e.name).width;
     if (x > x_min && x + w > x_max) x = x_min, ++row;
     l.items.push_back({e, x, row * line});
     x += w + gap;
@@ -401,13 +552,13 @@ LegendLayout layout_legend(const FrameOptions& o) {
   return l;
 }
 
-void draw_legend(Image& img, const FrameOptions& o, const LegendLayout& l) {
-  const int s = o.text_scale, sw = (kCellHeight - 1) * s;
+void draw_legend(Image& img, const TextStyle& ts, const LegendLayout& l) {
+  const int s = ts.s, sw = ts.font.line_height(ts.px) - 2 * s;
   img.fill_rect(l.bar.x, l.bar.y, l.bar.w, l.bar.h, colours::label_background);
   for (const auto& i : l.items) {
     if (i.entry.ring) img.fill_rect(i.x - s, i.y - s, sw + 2 * s, sw + 2 * s, colours::perceived_ring);
     img.fill_rect(i.x, i.y, sw, sw, i.entry.colour);
-    draw_text(img, i.x + sw + 2 * s, i.y, i.entry.name, colours::text, s);
+    ts.font.draw(img, i.x + sw + 2 * s, i.y - s, i.entry.name, colours::text, ts.px);
   }
 }
 
@@ -427,6 +578,37 @@ struct FrameLayout {
   int omitted = 0;
 };
 
+// Where a badge's leader line leaves its box: the nearest point of the box's
+// lower or upper edge (or the side's middle) towards the anchor.
+std::pair<int, int> leader_start(const Rect& b, int ax, int ay, int s) {
+  const int lx = std::clamp(ax, b.x + 2 * s, b.x + b.w - 2 * s);
+  const int ly = ay >= b.y + b.h ? b.y + b.h : ay <= b.y ? b.y : b.y + b.h / 2;
+  return {lx, ly};
+}
+
+struct Segment {
+  int x0, y0, x1, y1;
+};
+// Does the segment pass through the rectangle's interior (Liang–Barsky clip)?
+bool crosses(const Segment& g, const Rect& r) {
+  double t0 = 0, t1 = 1;
+  const double dx = g.x1 - g.x0, dy = g.y1 - g.y0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {static_cast<double>(g.x0 - r.x), static_cast<double>(r.x + r.w - g.x0),
+                       static_cast<double>(g.y0 - r.y), static_cast<double>(r.y + r.h - g.y0)};
+  for (int i = 0; i < 4; ++i) {
+    if (std::abs(p[i]) < 1e-12) {
+      if (q[i] <= 0) return false;  // parallel and outside (or on the edge)
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 >= t1) return false;
+  }
+  return t1 - t0 > 1e-9;
+}
+
 std::string badge_label(const DcBadge& b) {
   return std::to_string(b.rival_id) + " " + b.action + (b.text.empty() ? "" : "  " + b.text);
 }
@@ -436,17 +618,20 @@ std::string note_text(int omitted) {
 }
 
 FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& snap,
-                         const FrameOptions& o, const Camera& cam) {
+                         const FrameOptions& o, const Camera& cam, const TextStyle& ts) {
   FrameLayout f;
-  const int s = o.text_scale, pad = s;
+  const int s = ts.s, pad = s;
   const auto box_of = [&](int x, int y, const std::string& text) {
-    const auto m = measure_text(text, s);
+    const auto m = ts.measure(text);
     return TextBox{{x, y, m.width + 2 * pad, m.height + 2 * pad}, text};
   };
-  int y = 4;
+  // The scene area: rows [top, bottom) of the image.
+  const int top = cam.top, bottom = cam.top + cam.height;
+  const int y = top + 4;
   if (o.caption) {
-    f.caption = box_of(4, y, "t = " + fixed(snap.t, 2) + " s   visibility " + fixed(snap.visibility, 2));
-    y += f.caption.rect.h + 2 * s;
+    std::string text;
+    for (const auto& line : frame_header_lines(snap, o)) text += (text.empty() ? "" : "\n") + line;
+    f.caption = box_of(4, 4, text);
   }
   BadgeChoice choice;
   if (o.overlays.dcs) {
@@ -461,11 +646,11 @@ FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& sna
       l.rect.x = f.ego.x + f.ego.w + 3 * s;
       if (l.rect.x + l.rect.w > o.width - 2) l.rect.x = f.ego.x - 3 * s - l.rect.w;
       l.rect.x = std::clamp(l.rect.x, 2, std::max(2, o.width - 2 - l.rect.w));
-      l.rect.y = std::clamp(f.ego.y + f.ego.h / 2 - l.rect.h / 2, 2, std::max(2, o.height - 2 - l.rect.h));
+      l.rect.y = std::clamp(f.ego.y + f.ego.h / 2 - l.rect.h / 2, top + 2, std::max(top + 2, bottom - 2 - l.rect.h));
       f.ego_label = l;
     }
   }
-  if (o.legend) f.legend = layout_legend(o), f.has_legend = true;
+  if (o.legend) f.legend = layout_legend(scene, snap, o, ts), f.has_legend = true;
 
   std::vector<Rect> hard;  // never covered by a badge
   for (const TextBox* t : {&f.caption, &f.note, &f.ego_label})
@@ -506,7 +691,7 @@ FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& sna
     const auto v = std::find_if(snap.vehicles.begin(), snap.vehicles.end(),
                                 [&](const auto& b) { return b.id == badge.rival_id; });
     Rect r = screen_rect(cam, *v);
-    const bool on_screen = !r.empty() && r.x < o.width && r.y < o.height && r.x + r.w > 0 && r.y + r.h > 0;
+    const bool on_screen = !r.empty() && r.x < o.width && r.y < bottom && r.x + r.w > 0 && r.y + r.h > top;
     if (!on_screen && (!badge.deciding || r.empty())) {
       ++choice.omitted;  // out of the frame (or behind a chase camera)
       continue;
@@ -514,36 +699,49 @@ FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& sna
     // Clamp to the frame: a rival off-screen gets a badge at the edge, its
     // leader line pointing out towards it.
     r.x = std::clamp(r.x, 0, o.width - 1);
-    r.y = std::clamp(r.y, 0, o.height - 1);
+    r.y = std::clamp(r.y, top, bottom - 1);
     r.w = std::clamp(r.w, 1, o.width - r.x);
-    r.h = std::clamp(r.h, 1, o.height - r.y);
+    r.h = std::clamp(r.h, 1, bottom - r.y);
     const Pixel roof = cam.project(Vec3{v->box.pose.p.x, v->box.pose.p.y, v->height});
     BadgePlacement p;
     p.badge = badge;
     p.label = badge_label(badge);
-    const auto m = measure_text(p.label, s);
+    const auto m = ts.measure(p.label);
     p.w = m.width + 2 * pad;
     p.h = m.height + 2 * pad;
     p.anchor_x = std::clamp(static_cast<int>(roof.x), 0, o.width - 1);
-    p.anchor_y = std::clamp(static_cast<int>(roof.y), 0, o.height - 1);
+    p.anchor_y = std::clamp(static_cast<int>(roof.y), top, bottom - 1);
     // Just above the rival first, then just below, then a row further out
-    // each way, centred on it or flush to either side: the first spot that
+    // each way, centred on it, flush to either side or beside it: the first spot that
     // covers no other badge, the ego, the caption or the legend (and, on a
-    // first pass, no other vehicle).
+    // first pass, no other vehicle), whose leader line crosses no badge
+    // placed before and whose box no earlier leader line crosses.
     bool placed = false;
     for (int pass = 0; pass < 2 && !placed; ++pass)
       for (int k = 0; !placed; ++k) {
         bool in_frame = false;
         for (int side = 0; side < 2 && !placed; ++side) {
           const int by = side == 0 ? r.y - gap - p.h - k * (p.h + gap) : r.y + r.h + gap + k * (p.h + gap);
-          if (by < 2 || by + p.h > o.height - 2) continue;
+          if (by < top + 2 || by + p.h > bottom - 2) continue;
           in_frame = true;
-          for (int bx : {p.anchor_x - p.w / 2, p.anchor_x - 4 * s, p.anchor_x + 4 * s - p.w}) {
+          // Centred, flush either side, then beside it (a slanted leader),
+          // which leaves room when neighbours' leaders fill the column.
+          for (int bx : {p.anchor_x - p.w / 2, p.anchor_x - 4 * s, p.anchor_x + 4 * s - p.w,
+                         p.anchor_x + 8 * s, p.anchor_x - 8 * s - p.w, p.anchor_x + p.w / 2,
+                         p.anchor_x - p.w * 3 / 2}) {
             const Rect b{std::clamp(bx, 2, std::max(2, o.width - 2 - p.w)), by, p.w, p.h};
             const auto hits = [&](const Rect& q) { return b.overlaps(q.grown(s)); };
             if (std::any_of(hard.begin(), hard.end(), hits)) continue;
             if (pass == 0 && std::any_of(soft.begin(), soft.end(), hits)) continue;
+            const auto [lx, ly] = leader_start(b, p.anchor_x, p.anchor_y, s);
+            const Segment leader{lx, ly, p.anchor_x, p.anchor_y};
+            if (std::any_of(f.badges.begin(), f.badges.end(), [&](const BadgePlacement& q) {
+                  return crosses(leader, Rect{q.x, q.y, q.w, q.h}) ||
+                         crosses({q.leader_x, q.leader_y, q.anchor_x, q.anchor_y}, b);
+                }))
+              continue;
             p.x = b.x, p.y = b.y;
+            p.leader_x = lx, p.leader_y = ly;
             placed = true;
             break;
           }
@@ -566,6 +764,13 @@ FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& sna
 }
 
 }  // namespace
+
+std::vector<std::string> legend_labels(const sim::StaticScene& scene, const sim::Snapshot& snap,
+                                       const FrameOptions& o) {
+  std::vector<std::string> out;
+  for (const auto& e : legend_entries(scene, snap, o)) out.emplace_back(e.name);
+  return out;
+}
 
 BadgeChoice choose_badges(const sim::Snapshot& snap, const FrameOptions& o) {
   const sim::BodySnapshot* ego = find_ego(snap);
@@ -597,43 +802,168 @@ BadgeChoice choose_badges(const sim::Snapshot& snap, const FrameOptions& o) {
   return out;
 }
 
+namespace {
+
+// The strips above and below the scene area (pixels); 0 when not drawn.
+struct Strips {
+  int header = 0, legend = 0;
+};
+Strips strips(const sim::StaticScene& scene, const sim::Snapshot& snap, const FrameOptions& o,
+              const TextStyle& ts) {
+  Strips st;
+  if (o.caption) st.header = static_cast<int>(frame_header_lines(snap, o).size()) * ts.font.line_height(ts.px) + 2 * ts.s + 8;
+  if (o.legend) st.legend = layout_legend(scene, snap, o, ts).bar.h + 8;
+  if (o.height - st.header - st.legend < 32)
+    throw std::invalid_argument("frame " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                                " is too small for its header and legend (less than 32 rows of scene left)");
+  return st;
+}
+
+// The longest round length (1, 2, 5 × 10^k m) no wider than a sixth of the
+// scene area.
+double scale_bar_metres(double px_per_m, int width) {
+  const double max_m = width / 6.0 / px_per_m;
+  double best = 0;
+  for (double decade = 0.1; decade <= 1e4; decade *= 10)
+    for (double k : {1.0, 2.0, 5.0})
+      if (k * decade <= max_m) best = k * decade;
+  return best;
+}
+
+// A collision marker: a white disc with a black centre and eight black
+// spikes around it, `r` pixels across the disc.
+void draw_collision_marker(Image& img, double cx, double cy, int r) {
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * std::numbers::pi / 4;
+    img.draw_line(cx + r * std::cos(a), cy + r * std::sin(a), cx + 2.2 * r * std::cos(a), cy + 2.2 * r * std::sin(a),
+                  colours::text, std::max(3, r / 2) + 2);
+    img.draw_line(cx + r * std::cos(a), cy + r * std::sin(a), cx + 2.2 * r * std::cos(a), cy + 2.2 * r * std::sin(a),
+                  colours::collision, std::max(2, r / 2));
+  }
+  for (int y = -r; y <= r; ++y)
+    for (int x = -r; x <= r; ++x) {
+      const int d2 = x * x + y * y;
+      if (d2 > r * r) continue;
+      img.set(static_cast<int>(cx) + x, static_cast<int>(cy) + y,
+              d2 * 4 <= r * r ? colours::collision : colours::text);
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> frame_header_lines(const sim::Snapshot& snap, const FrameOptions& o) {
+  std::vector<std::string> lines;
+  if (!o.header.empty()) lines.push_back(o.header);
+  std::string now = "t = " + fixed(snap.t, 2) + " s";
+  if (const sim::BodySnapshot* ego = find_ego(snap)) now += "   ego " + fixed(ego->speed, 1) + " m/s";
+  if (!o.ego_action.empty()) now += "   " + o.ego_action;
+  now += "   visibility " + fixed(snap.visibility, 2);
+  lines.push_back(now);
+  if (!o.outcome.empty()) lines.push_back(o.outcome);
+  return lines;
+}
+
+std::vector<std::string> SceneRenderer::header_lines(const sim::Snapshot& snap, const FrameOptions& o) const {
+  return o.caption ? frame_header_lines(snap, o) : std::vector<std::string>{};
+}
+
+Camera SceneRenderer::frame_camera(const sim::StaticScene& scene, const sim::Snapshot& snap,
+                                   const FrameOptions& o) const {
+  const Strips st = strips(scene, snap, o, TextStyle(font_, o));
+  return camera(scene, snap, o, st.header, o.height - st.header - st.legend);
+}
+
+ScaleBar SceneRenderer::scale_bar(const sim::StaticScene& scene, const sim::Snapshot& snap,
+                                  const FrameOptions& o) const {
+  if (!o.scale_bar || o.view != View::topdown) return {};
+  const TextStyle ts(font_, o);
+  const Camera cam = frame_camera(scene, snap, o);
+  const double px_per_m = cam.project(Vec3{1, 0, 0}).x - cam.project(Vec3{0, 0, 0}).x;
+  ScaleBar b;
+  b.metres = scale_bar_metres(px_per_m, cam.width);
+  if (b.metres <= 0) return {};
+  b.pixels = static_cast<int>(std::lround(b.metres * px_per_m));
+  b.x = cam.width - 12 * ts.s - b.pixels;
+  b.y = cam.top + cam.height - 6 * ts.s;
+  return b;
+}
+
 std::vector<BadgePlacement> SceneRenderer::place_badges(const sim::StaticScene& scene,
                                                         const sim::Snapshot& snap,
-                                                        const FrameOptions& o) {
-  return layout_frame(scene, snap, o, camera(scene, snap, o)).badges;
+                                                        const FrameOptions& o) const {
+  return layout_frame(scene, snap, o, frame_camera(scene, snap, o), TextStyle(font_, o)).badges;
 }
 
 Image SceneRenderer::render(const sim::StaticScene& scene, const sim::Snapshot& snap,
                             const FrameOptions& o) {
   ctx_.resize(o.width, o.height);
-  const Camera cam = camera(scene, snap, o);
-  draw_gl(scene, snap, o, cam);
+  const TextStyle ts(font_, o);
+  const int s = ts.s;
+  const Strips st = strips(scene, snap, o, ts);
+  const Camera cam = camera(scene, snap, o, st.header, o.height - st.header - st.legend);
+  draw_gl(scene, snap, o, cam, st.legend);
   Image img = Image::from_bottom_up(ctx_.pixels().data(), o.width, o.height);
+  // The strips are panels of their own, outside the scene.
+  img.fill_rect(0, 0, o.width, st.header, colours::panel);
+  img.fill_rect(0, o.height - st.legend, o.width, st.legend, colours::panel);
 
-  const int s = o.text_scale;
-  const FrameLayout f = layout_frame(scene, snap, o, cam);
+  const FrameLayout f = layout_frame(scene, snap, o, cam, ts);
+  // Rival ids on their roofs, where the id fits inside the roof.
+  if (o.rival_ids)
+    for (const auto& v : snap.vehicles) {
+      if (v.role != sim::BodyRole::rival) continue;
+      const Rect r = screen_rect(cam, v);
+      if (r.empty() || r.x + r.w < 0 || r.x >= o.width || r.y + r.h < cam.top || r.y >= cam.top + cam.height) continue;
+      const std::string id = std::to_string(v.id);
+      const int px = std::min(ts.px, std::min(r.w, r.h) * 9 / 10);
+      if (px < 8) continue;  // too small to read: the badge (if any) still names it
+      const TextSize m = font_.measure(id, px);
+      if (m.width > std::max(r.w, r.h)) continue;
+      const Pixel c = cam.project(Vec3{v.box.pose.p.x, v.box.pose.p.y, v.height});
+      font_.draw(img, static_cast<int>(c.x) - m.width / 2, static_cast<int>(c.y) - m.height / 2, id,
+                 colours::text_dark, px);
+    }
   // Leader lines first, so a badge is never crossed by another's line.
   for (const auto& p : f.badges) {
-    const int lx = std::clamp(p.anchor_x, p.x + 2 * s, p.x + p.w - 2 * s);
-    const int ly = p.anchor_y >= p.y + p.h ? p.y + p.h : p.anchor_y <= p.y ? p.y : p.y + p.h / 2;
-    img.draw_line(lx, ly, p.anchor_x, p.anchor_y, colours::leader_shadow, s + 2);
-    img.draw_line(lx, ly, p.anchor_x, p.anchor_y, action_colour(p.badge.action), s);
+    img.draw_line(p.leader_x, p.leader_y, p.anchor_x, p.anchor_y, colours::leader_shadow, s + 2);
+    img.draw_line(p.leader_x, p.leader_y, p.anchor_x, p.anchor_y, action_colour(p.badge.action), s);
   }
   for (const auto& p : f.badges) {
     Rgba bg = action_colour(p.badge.action);
     bg.a = 230;
-    draw_label(img, p.x, p.y, p.label, colours::text_dark, bg, s, s);
-    // A thin dark edge lifts green badges off the grass; the deciding DC's is white.
+    draw_label(img, font_, p.x, p.y, p.label, colours::text_dark, bg, ts.px, s);
+    // A thin dark edge lifts badges off the ground; the deciding DC's is white.
     if (p.badge.deciding) img.draw_rect(p.x - s, p.y - s, p.w + 2 * s, p.h + 2 * s, colours::text, s);
     else img.draw_rect(p.x, p.y, p.w, p.h, colours::leader_shadow, 1);
   }
-  if (!f.ego_label.text.empty())
-    draw_label(img, f.ego_label.rect.x, f.ego_label.rect.y, f.ego_label.text, colours::text_dark,
-               action_colour(o.ego_action), s, s);
-  for (const TextBox* t : {&f.caption, &f.note})
-    if (!t->text.empty())
-      draw_label(img, t->rect.x, t->rect.y, t->text, colours::text, colours::label_background, s, s);
-  if (f.has_legend) draw_legend(img, o, f.legend);
+  if (o.collided_with >= 0) {
+    const sim::BodySnapshot* ego = find_ego(snap);
+    const auto other = std::find_if(snap.vehicles.begin(), snap.vehicles.end(),
+                                    [&](const auto& v) { return v.id == o.collided_with; });
+    if (ego && other != snap.vehicles.end()) {
+      const sim::Vec2 m = (ego->box.pose.p + other->box.pose.p) * 0.5;
+      const Pixel c = cam.project(Vec3{m.x, m.y, std::max(ego->height, other->height)});
+      if (c.in_front) draw_collision_marker(img, c.x, c.y, 4 * s);
+    }
+  }
+  if (!f.ego_label.text.empty()) {
+    const std::string first = o.ego_action.substr(0, o.ego_action.find(' '));
+    draw_label(img, font_, f.ego_label.rect.x, f.ego_label.rect.y, f.ego_label.text, colours::text_dark,
+               action_colour(first), ts.px, s);
+  }
+  if (!f.note.text.empty())
+    draw_label(img, font_, f.note.rect.x, f.note.rect.y, f.note.text, colours::text, colours::label_background, ts.px, s);
+  if (!f.caption.text.empty()) font_.draw(img, f.caption.rect.x + s, f.caption.rect.y + s, f.caption.text, colours::text, ts.px);
+  if (const ScaleBar b = scale_bar(scene, snap, o); b.metres > 0) {
+    const std::string label = fixed(b.metres, b.metres < 1 ? 1 : 0) + " m";
+    const TextSize m = font_.measure(label, ts.px);
+    const int h = 2 * s;
+    img.fill_rect(b.x - s - m.width - 3 * s, b.y - h / 2 - m.height / 2 - s, b.pixels + m.width + 5 * s,
+                  m.height + 2 * s, colours::label_background);
+    img.fill_rect(b.x, b.y - h / 2, b.pixels, h, colours::text);
+    font_.draw(img, b.x - m.width - 2 * s, b.y - m.height / 2, label, colours::text, ts.px);
+  }
+  if (f.has_legend) draw_legend(img, ts, f.legend);
   return img;
 }
 

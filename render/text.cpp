@@ -1,163 +1,168 @@
-// The 5×7 bitmap font (the classic column-major LCD font for ASCII 32..126)
-// and text drawing. g j p q y are redrawn with a descender in bit 7 (the
-// cell's spacing row): the classic ones sit on the baseline and read as 9, P.
+// FreeType text: glyphs rendered once per (pixel size, code point) into 8-bit
+// coverage bitmaps (FT_RENDER_MODE_NORMAL, i.e. greyscale antialiasing) and
+// blended over the image. No hinting choices beyond FreeType's defaults, so
+// the same font file gives the same pixels on every run.
 #include "render/text.h"
 
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
 #include <algorithm>
-#include <array>
-#include <cstdint>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace efsim::render {
+
+int text_size_for(int width, int height) {
+  return std::clamp(static_cast<int>(std::lround(std::min(width, height) / 40.0)), 10, 64);
+}
+
 namespace {
 
-constexpr std::array<std::array<std::uint8_t, 5>, 95> kFont = {{
-    {0x00, 0x00, 0x00, 0x00, 0x00},  // ' '
-    {0x00, 0x00, 0x5F, 0x00, 0x00},  // !
-    {0x00, 0x07, 0x00, 0x07, 0x00},  // "
-    {0x14, 0x7F, 0x14, 0x7F, 0x14},  // #
-    {0x24, 0x2A, 0x7F, 0x2A, 0x12},  // $
-    {0x23, 0x13, 0x08, 0x64, 0x62},  // %
-    {0x36, 0x49, 0x55, 0x22, 0x50},  // &
-    {0x00, 0x05, 0x03, 0x00, 0x00},  // '
-    {0x00, 0x1C, 0x22, 0x41, 0x00},  // (
-    {0x00, 0x41, 0x22, 0x1C, 0x00},  // )
-    {0x14, 0x08, 0x3E, 0x08, 0x14},  // *
-    {0x08, 0x08, 0x3E, 0x08, 0x08},  // +
-    {0x00, 0x50, 0x30, 0x00, 0x00},  // ,
-    {0x08, 0x08, 0x08, 0x08, 0x08},  // -
-    {0x00, 0x60, 0x60, 0x00, 0x00},  // .
-    {0x20, 0x10, 0x08, 0x04, 0x02},  // /
-    {0x3E, 0x51, 0x49, 0x45, 0x3E},  // 0
-    {0x00, 0x42, 0x7F, 0x40, 0x00},  // 1
-    {0x42, 0x61, 0x51, 0x49, 0x46},  // 2
-    {0x21, 0x41, 0x45, 0x4B, 0x31},  // 3
-    {0x18, 0x14, 0x12, 0x7F, 0x10},  // 4
-    {0x27, 0x45, 0x45, 0x45, 0x39},  // 5
-    {0x3C, 0x4A, 0x49, 0x49, 0x30},  // 6
-    {0x01, 0x71, 0x09, 0x05, 0x03},  // 7
-    {0x36, 0x49, 0x49, 0x49, 0x36},  // 8
-    {0x06, 0x49, 0x49, 0x29, 0x1E},  // 9
-    {0x00, 0x36, 0x36, 0x00, 0x00},  // :
-    {0x00, 0x56, 0x36, 0x00, 0x00},  // ;
-    {0x08, 0x14, 0x22, 0x41, 0x00},  // <
-    {0x14, 0x14, 0x14, 0x14, 0x14},  // =
-    {0x00, 0x41, 0x22, 0x14, 0x08},  // >
-    {0x02, 0x01, 0x51, 0x09, 0x06},  // ?
-    {0x32, 0x49, 0x79, 0x41, 0x3E},  // @
-    {0x7E, 0x11, 0x11, 0x11, 0x7E},  // A
-    {0x7F, 0x49, 0x49, 0x49, 0x36},  // B
-    {0x3E, 0x41, 0x41, 0x41, 0x22},  // C
-    {0x7F, 0x41, 0x41, 0x22, 0x1C},  // D
-    {0x7F, 0x49, 0x49, 0x49, 0x41},  // E
-    {0x7F, 0x09, 0x09, 0x09, 0x01},  // F
-    {0x3E, 0x41, 0x49, 0x49, 0x7A},  // G
-    {0x7F, 0x08, 0x08, 0x08, 0x7F},  // H
-    {0x00, 0x41, 0x7F, 0x41, 0x00},  // I
-    {0x20, 0x40, 0x41, 0x3F, 0x01},  // J
-    {0x7F, 0x08, 0x14, 0x22, 0x41},  // K
-    {0x7F, 0x40, 0x40, 0x40, 0x40},  // L
-    {0x7F, 0x02, 0x0C, 0x02, 0x7F},  // M
-    {0x7F, 0x04, 0x08, 0x10, 0x7F},  // N
-    {0x3E, 0x41, 0x41, 0x41, 0x3E},  // O
-    {0x7F, 0x09, 0x09, 0x09, 0x06},  // P
-    {0x3E, 0x41, 0x51, 0x21, 0x5E},  // Q
-    {0x7F, 0x09, 0x19, 0x29, 0x46},  // R
-    {0x46, 0x49, 0x49, 0x49, 0x31},  // S
-    {0x01, 0x01, 0x7F, 0x01, 0x01},  // T
-    {0x3F, 0x40, 0x40, 0x40, 0x3F},  // U
-    {0x1F, 0x20, 0x40, 0x20, 0x1F},  // V
-    {0x3F, 0x40, 0x38, 0x40, 0x3F},  // W
-    {0x63, 0x14, 0x08, 0x14, 0x63},  // X
-    {0x07, 0x08, 0x70, 0x08, 0x07},  // Y
-    {0x61, 0x51, 0x49, 0x45, 0x43},  // Z
-    {0x00, 0x7F, 0x41, 0x41, 0x00},  // [
-    {0x02, 0x04, 0x08, 0x10, 0x20},  // backslash
-    {0x00, 0x41, 0x41, 0x7F, 0x00},  // ]
-    {0x04, 0x02, 0x01, 0x02, 0x04},  // ^
-    {0x40, 0x40, 0x40, 0x40, 0x40},  // _
-    {0x00, 0x01, 0x02, 0x04, 0x00},  // `
-    {0x20, 0x54, 0x54, 0x54, 0x78},  // a
-    {0x7F, 0x48, 0x44, 0x44, 0x38},  // b
-    {0x38, 0x44, 0x44, 0x44, 0x20},  // c
-    {0x38, 0x44, 0x44, 0x48, 0x7F},  // d
-    {0x38, 0x54, 0x54, 0x54, 0x18},  // e
-    {0x08, 0x7E, 0x09, 0x01, 0x02},  // f
-    {0x98, 0xA4, 0xA4, 0xA4, 0x7C},  // g
-    {0x7F, 0x08, 0x04, 0x04, 0x78},  // h
-    {0x00, 0x44, 0x7D, 0x40, 0x00},  // i
-    {0x40, 0x80, 0x80, 0x84, 0x7D},  // j
-    {0x7F, 0x10, 0x28, 0x44, 0x00},  // k
-    {0x00, 0x41, 0x7F, 0x40, 0x00},  // l
-    {0x7C, 0x04, 0x18, 0x04, 0x78},  // m
-    {0x7C, 0x08, 0x04, 0x04, 0x78},  // n
-    {0x38, 0x44, 0x44, 0x44, 0x38},  // o
-    {0xFC, 0x24, 0x24, 0x24, 0x18},  // p
-    {0x18, 0x24, 0x24, 0x24, 0xFC},  // q
-    {0x7C, 0x08, 0x04, 0x04, 0x08},  // r
-    {0x48, 0x54, 0x54, 0x54, 0x20},  // s
-    {0x04, 0x3F, 0x44, 0x40, 0x20},  // t
-    {0x3C, 0x40, 0x40, 0x20, 0x7C},  // u
-    {0x1C, 0x20, 0x40, 0x20, 0x1C},  // v
-    {0x3C, 0x40, 0x30, 0x40, 0x3C},  // w
-    {0x44, 0x28, 0x10, 0x28, 0x44},  // x
-    {0x9C, 0xA0, 0xA0, 0xA0, 0x7C},  // y
-    {0x44, 0x64, 0x54, 0x4C, 0x44},  // z
-    {0x00, 0x08, 0x36, 0x41, 0x00},  // {
-    {0x00, 0x00, 0x7F, 0x00, 0x00},  // |
-    {0x00, 0x41, 0x36, 0x08, 0x00},  // }
-    {0x08, 0x04, 0x08, 0x10, 0x08},  // ~
-}};
-
-const std::array<std::uint8_t, 5>& glyph(char c) {
-  const int i = static_cast<unsigned char>(c);
-  return (i >= 32 && i <= 126) ? kFont[i - 32] : kFont['?' - 32];
+// Decodes one UTF-8 code point at s[i], advancing i; a malformed byte reads
+// as U+FFFD so bad input still draws (a box) instead of throwing mid-frame.
+char32_t next_code_point(const std::string& s, std::size_t& i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+  if (extra < 0 || i + extra >= s.size()) {
+    ++i;
+    return 0xFFFD;
+  }
+  char32_t cp = extra == 0 ? c : extra == 1 ? (c & 0x1F) : extra == 2 ? (c & 0x0F) : (c & 0x07);
+  for (int k = 1; k <= extra; ++k) {
+    if ((b(i + k) & 0xC0) != 0x80) {
+      ++i;
+      return 0xFFFD;
+    }
+    cp = (cp << 6) | (b(i + k) & 0x3F);
+  }
+  i += extra + 1;
+  return cp;
 }
+
+struct Glyph {
+  int width = 0, rows = 0, left = 0, top = 0, advance = 0;  // pixels
+  std::vector<std::uint8_t> coverage;                       // width*rows
+};
 
 }  // namespace
 
-bool glyph_pixel(char c, int col, int row) {
-  if (col < 0 || col >= kGlyphWidth || row < 0 || row >= kCellHeight) return false;
-  return (glyph(c)[col] >> row) & 1;
+struct Font::Impl {
+  FT_Library library = nullptr;
+  FT_Face face = nullptr;
+  std::filesystem::path file;
+  mutable std::map<std::pair<int, char32_t>, Glyph> glyphs;
+  mutable int current_px = 0;
+
+  ~Impl() {
+    if (face) FT_Done_Face(face);
+    if (library) FT_Done_FreeType(library);
+  }
+  void set_size(int px) const {
+    if (px < 1 || px > 1000)
+      throw std::invalid_argument("text: pixel size " + std::to_string(px) + " out of range 1..1000");
+    if (px == current_px) return;
+    if (FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(px)) != 0)
+      throw std::runtime_error("font " + file.string() + ": cannot set pixel size " + std::to_string(px));
+    current_px = px;
+  }
+  const Glyph& glyph(int px, char32_t cp) const {
+    const auto key = std::make_pair(px, cp);
+    if (auto it = glyphs.find(key); it != glyphs.end()) return it->second;
+    set_size(px);
+    Glyph g;
+    const FT_UInt index = FT_Get_Char_Index(face, cp);  // 0 = the missing-glyph box
+    if (FT_Load_Glyph(face, index, FT_LOAD_DEFAULT) == 0 &&
+        FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL) == 0) {
+      const FT_Bitmap& bm = face->glyph->bitmap;
+      g.width = static_cast<int>(bm.width);
+      g.rows = static_cast<int>(bm.rows);
+      g.left = face->glyph->bitmap_left;
+      g.top = face->glyph->bitmap_top;
+      g.advance = static_cast<int>(face->glyph->advance.x >> 6);
+      g.coverage.resize(static_cast<std::size_t>(g.width) * g.rows);
+      for (int r = 0; r < g.rows; ++r)
+        std::copy_n(bm.buffer + static_cast<std::ptrdiff_t>(r) * bm.pitch, g.width,
+                    g.coverage.begin() + static_cast<std::ptrdiff_t>(r) * g.width);
+    }
+    return glyphs.emplace(key, std::move(g)).first->second;
+  }
+};
+
+Font::Font(const std::filesystem::path& file) : impl_(std::make_unique<Impl>()) {
+  impl_->file = file;
+  if (FT_Init_FreeType(&impl_->library) != 0)
+    throw std::runtime_error("font: cannot initialise FreeType");
+  if (FT_New_Face(impl_->library, file.c_str(), 0, &impl_->face) != 0)
+    throw std::runtime_error("font " + file.string() +
+                             ": cannot open it as a font (Debian: install fonts-dejavu-core)");
+  if (!FT_IS_SCALABLE(impl_->face))
+    throw std::runtime_error("font " + file.string() + ": not a scalable (outline) font");
+}
+Font::~Font() = default;
+Font::Font(Font&&) noexcept = default;
+Font& Font::operator=(Font&&) noexcept = default;
+
+int Font::ascender(int px) const {
+  impl_->set_size(px);
+  return static_cast<int>(impl_->face->size->metrics.ascender >> 6);
 }
 
-TextSize measure_text(const std::string& text, int scale) {
+int Font::line_height(int px) const {
+  impl_->set_size(px);
+  const auto& m = impl_->face->size->metrics;
+  return static_cast<int>((m.ascender - m.descender) >> 6);
+}
+
+TextSize Font::measure(const std::string& s, int px) const {
   int lines = 1, longest = 0, current = 0;
-  for (char c : text) {
-    if (c == '\n') {
+  for (std::size_t i = 0; i < s.size();) {
+    const char32_t cp = next_code_point(s, i);
+    if (cp == U'\n') {
       ++lines;
       current = 0;
-    } else {
-      longest = std::max(longest, ++current);
-    }
-  }
-  // The trailing spacing column/row of the last cell is not part of the box.
-  return {longest == 0 ? 0 : (longest * kCellWidth - 1) * scale,
-          (lines * kCellHeight - 1) * scale};
-}
-
-TextSize draw_text(Image& image, int x, int y, const std::string& text, Rgba colour, int scale) {
-  int cx = x, cy = y;
-  for (char c : text) {
-    if (c == '\n') {
-      cx = x;
-      cy += kCellHeight * scale;
       continue;
     }
-    const auto& g = glyph(c);
-    for (int col = 0; col < kGlyphWidth; ++col)
-      for (int row = 0; row < kCellHeight; ++row)  // row 7: descenders
-        if ((g[col] >> row) & 1)
-          image.fill_rect(cx + col * scale, cy + row * scale, scale, scale, colour);
-    cx += kCellWidth * scale;
+    current += impl_->glyph(px, cp).advance;
+    longest = std::max(longest, current);
   }
-  return measure_text(text, scale);
+  return {longest, lines * line_height(px)};
 }
 
-TextSize draw_label(Image& image, int x, int y, const std::string& text, Rgba colour,
-                    Rgba background, int scale, int pad) {
-  const auto size = measure_text(text, scale);
+TextSize Font::draw(Image& img, int x, int y, const std::string& s, Rgba colour, int px) const {
+  const int line = line_height(px), asc = ascender(px);
+  int pen_x = x, baseline = y + asc;
+  for (std::size_t i = 0; i < s.size();) {
+    const char32_t cp = next_code_point(s, i);
+    if (cp == U'\n') {
+      pen_x = x;
+      baseline += line;
+      continue;
+    }
+    const Glyph& g = impl_->glyph(px, cp);
+    const int gx = pen_x + g.left, gy = baseline - g.top;
+    for (int r = 0; r < g.rows; ++r)
+      for (int c = 0; c < g.width; ++c) {
+        const int cov = g.coverage[static_cast<std::size_t>(r) * g.width + c];
+        if (cov == 0) continue;
+        Rgba p = colour;
+        p.a = static_cast<std::uint8_t>(cov * colour.a / 255);
+        img.blend(gx + c, gy + r, p);
+      }
+    pen_x += g.advance;
+  }
+  return measure(s, px);
+}
+
+TextSize draw_label(Image& image, const Font& font, int x, int y, const std::string& text,
+                    Rgba colour, Rgba background, int px, int pad) {
+  const auto size = font.measure(text, px);
   image.fill_rect(x, y, size.width + 2 * pad, size.height + 2 * pad, background);
-  draw_text(image, x + pad, y + pad, text, colour, scale);
+  font.draw(image, x + pad, y + pad, text, colour, px);
   return {size.width + 2 * pad, size.height + 2 * pad};
 }
 

@@ -1,33 +1,61 @@
-// Text drawn into images after GL read-back: a built-in 5×7 bitmap font for
-// printable ASCII (one column byte per glyph column, bit 0 = top row), drawn
-// in 6×8 cells scaled by an integer factor (descenders of g j p q y use the
-// cell's bottom row). Non-printable characters draw '?'.
+// Text drawn into images after GL read-back: antialiased glyphs from a
+// TrueType font through FreeType (DejaVu Sans by default, Debian
+// fonts-dejavu-core), at a pixel size given per call. UTF-8 input; a code
+// point the font lacks draws the font's missing-glyph box.
 #pragma once
+#include <filesystem>
+#include <memory>
 #include <string>
 
 #include "render/image.h"
 
 namespace efsim::render {
 
-inline constexpr int kGlyphWidth = 5, kGlyphHeight = 7;
-inline constexpr int kCellWidth = 6, kCellHeight = 8;  // glyph plus one pixel of spacing
+// The font every image uses unless told otherwise.
+inline constexpr const char* kDefaultFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 struct TextSize {
   int width = 0, height = 0;
 };
-// The box a string occupies at `scale` (newlines start new lines); the
-// descenders of g j p q y reach one row (× scale) below it, inside a label's pad.
-TextSize measure_text(const std::string& text, int scale = 1);
 
-// Draws `text` with its top-left at (x, y); returns the drawn box size.
-TextSize draw_text(Image& image, int x, int y, const std::string& text, Rgba colour, int scale = 1);
+// The text size (font pixel size, the em height) that reads well on an image
+// of this size: 1/40 of the shorter side (18 px at 1280×720), at least 10 px
+// and at most 64 px. Images that go into a paper are scaled down as a whole,
+// so text grows with the image instead of staying at a fixed pixel height.
+int text_size_for(int width, int height);
 
-// Draws text on a filled background box with `pad` pixels around it (badges, legends).
-TextSize draw_label(Image& image, int x, int y, const std::string& text, Rgba colour,
-                    Rgba background, int scale = 1, int pad = 2);
+// A loaded font face with a glyph cache. Owns its FT_Library and FT_Face
+// (released in the destructor). Not thread-safe (the cache is filled while
+// drawing): one Font per thread, as one SceneRenderer per thread.
+class Font {
+ public:
+  // Throws std::runtime_error naming the file when it cannot be opened as a font.
+  explicit Font(const std::filesystem::path& file = kDefaultFontFile);
+  ~Font();
+  Font(Font&&) noexcept;
+  Font& operator=(Font&&) noexcept;
+  Font(const Font&) = delete;
+  Font& operator=(const Font&) = delete;
 
-// True when the glyph of `c` has its pixel (col, row) set (col < 5, row < 8;
-// row 7 is only used by the descenders of g j p q y).
-bool glyph_pixel(char c, int col, int row);
+  // Line height (ascender − descender) and ascender at pixel size `px`.
+  int line_height(int px) const;
+  int ascender(int px) const;
+  // The box a string occupies at `px` (newlines start new lines): the widest
+  // line's advance width × lines × line_height.
+  TextSize measure(const std::string& utf8, int px) const;
+  // Draws `utf8` with its box's top-left at (x, y), blending each glyph's
+  // coverage over the image in `colour` (its alpha scales the coverage);
+  // returns the box size. Pixels outside the image are skipped.
+  TextSize draw(Image& image, int x, int y, const std::string& utf8, Rgba colour, int px) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Draws text on a filled background box with `pad` pixels around it (badges,
+// legends); returns the box size including the pad.
+TextSize draw_label(Image& image, const Font& font, int x, int y, const std::string& text,
+                    Rgba colour, Rgba background, int px, int pad = 2);
 
 }  // namespace efsim::render

@@ -154,28 +154,41 @@ TEST_CASE("render writes one PNG per requested time and a contact sheet") {
 TEST_CASE("render --extent frames the junction: a smaller extent shows it larger") {
   const std::string world = std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml";
   TempDir tmp;
-  // t = 5 s: the ego waits at the stop line, more than 7 m inside both
-  // frames, so both are centred on the junction. The yellow junction outline
-  // (7 m box, 0.3 m lines: 7.3 m outside) spans 7.3 * 180 / (2 E) pixels.
+  // t = 5 s: the ego waits at the stop line, inside both frames, so both are
+  // centred across on the junction. The dark junction outline (7 m box,
+  // 0.3 m lines: 7.3 m outside) spans 7.3 * H / (2 E) pixels, H the scene
+  // area's height (the image minus the header and legend strips, the same
+  // for both), so 20 m shows it 1.5 times as large as 30 m.
   const double extents[2] = {30, 20};
-  for (double extent : extents) {
+  double spans[2][2] = {};
+  for (int k = 0; k < 2; ++k) {
+    const double extent = extents[k];
     const auto dir = tmp / ("e" + std::to_string(static_cast<int>(extent)));
-    const auto r = run_efsim("render --world '" + world + "' --env no-med-normal --seed 3 --at 5 --size 320x180 "
+    const auto r = run_efsim("render --world '" + world + "' --env no-med-normal --seed 3 --at 5 --size 640x360 "
                              "--extent " + std::to_string(extent) + " --out '" + dir.string() + "'");
     REQUIRE_MESSAGE(r.status == 0, r.err);
     const auto img = efsim::render::read_png(dir / "t005.00.png");
+    // The scene area: the rows whose first pixel is not the strips' panel colour.
+    int top = 0, bottom = img.height;
+    while (top < img.height && img.at(0, top) == efsim::render::colours::panel) ++top;
+    while (bottom > top && img.at(0, bottom - 1) == efsim::render::colours::panel) --bottom;
     int x0 = img.width, x1 = -1, y0 = img.height, y1 = -1;
-    for (int y = 0; y < img.height; ++y)
-      for (int x = 0; x < img.width; ++x)
+    // Left of the scale bar (bottom right), whose antialiased label has greys too.
+    for (int y = top; y < bottom; ++y)
+      for (int x = 0; x < img.width * 3 / 4; ++x)
         if (img.at(x, y) == efsim::render::colours::junction)
           x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-    const double span = 7.3 * 180 / (2 * extent);  // 21.9 px at 30 m, 32.85 px at 20 m
+    const double span = 7.3 * (bottom - top) / (2 * extent);
     CAPTURE(extent);
+    CAPTURE(top);
+    CAPTURE(bottom);
     CHECK(x1 - x0 + 1 == doctest::Approx(span).epsilon(2.0 / span));
     CHECK(y1 - y0 + 1 == doctest::Approx(span).epsilon(2.0 / span));
-    CHECK((x0 + x1 + 1) / 2.0 == doctest::Approx(160).epsilon(1.5 / 160));
-    CHECK((y0 + y1 + 1) / 2.0 == doctest::Approx(90).epsilon(1.5 / 90));
+    CHECK((x0 + x1 + 1) / 2.0 == doctest::Approx(320).epsilon(1.5 / 320));
+    spans[k][0] = x1 - x0 + 1;
+    spans[k][1] = y1 - y0 + 1;
   }
+  CHECK(spans[1][0] / spans[0][0] == doctest::Approx(1.5).epsilon(0.08));
 }
 
 TEST_CASE("badge belief text: leading rival_pos, blocking and line of sight, two decimals") {

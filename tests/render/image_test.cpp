@@ -1,4 +1,4 @@
-// Image value type, PNG round trip through libpng, bitmap text, contact sheet.
+// Image value type, PNG round trip through libpng, contact sheet.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -59,29 +59,6 @@ TEST_CASE("from_bottom_up flips GL rows") {
   CHECK(img.at(0, 1).r == 1);
 }
 
-TEST_CASE("bitmap text draws its glyph pixels in the text colour inside its box") {
-  Image img(100, 40, {0, 0, 0, 255});
-  const Rgba red{255, 0, 0, 255};
-  const auto size = draw_text(img, 10, 5, "Hi 7", red, 2);
-  CHECK(size.width == (4 * kCellWidth - 1) * 2);  // 46
-  CHECK(size.height == (kCellHeight - 1) * 2);     // 14
-  int inside = 0, outside = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const bool in_box = x >= 10 && x < 10 + size.width && y >= 5 && y < 5 + size.height;
-      if (img.at(x, y) == red) (in_box ? inside : outside)++;
-    }
-  CHECK(outside == 0);
-  // Set bits: 'H' 7+1+1+1+7 = 17, 'i' 0+2+6+1+0 = 9, ' ' 0, '7' 1+4+2+2+2 = 11.
-  CHECK(glyph_pixel('H', 0, 6));
-  CHECK(!glyph_pixel('H', 1, 0));
-  CHECK(inside == (17 + 9 + 0 + 11) * 4);  // each pixel is 2x2 at scale 2
-  // 'H' at scale 2: its left stroke covers x 10..11 for rows 5..18.
-  CHECK(img.at(10, 5) == red);
-  CHECK(img.at(11, 18) == red);
-  CHECK(img.at(12, 5) == Rgba{0, 0, 0, 255});
-}
-
 TEST_CASE("contact sheet lays frames out in a grid with captions") {
   std::vector<Image> frames = {Image(40, 20, {255, 0, 0, 255}), Image(40, 20, {0, 255, 0, 255}),
                                Image(40, 20, {0, 0, 255, 255})};
@@ -89,15 +66,17 @@ TEST_CASE("contact sheet lays frames out in a grid with captions") {
   o.columns = 2;
   o.thumb_width = 20;
   o.margin = 4;
-  o.caption_height = 16;
+  o.caption_size = 10;
   const Image sheet = contact_sheet(frames, {"a", "b", "c"}, o);
-  // 2 columns of (20 + 4) + 4; 2 rows of (10 + 16 + 4) + 4.
+  // 2 columns of (20 + 4) + 4; 2 rows of (10 + caption + 4) + 4, where the
+  // caption row is the font's line height at 10 px plus 4.
+  const int cap = Font().line_height(10) + 4, row = 10 + cap + 4;
   CHECK(sheet.width == 52);
-  CHECK(sheet.height == 64);
+  CHECK(sheet.height == 2 * row + 4);
   CHECK(sheet.at(4 + 10, 4 + 5) == Rgba{255, 0, 0, 255});
   CHECK(sheet.at(28 + 10, 4 + 5) == Rgba{0, 255, 0, 255});
-  CHECK(sheet.at(4 + 10, 34 + 5) == Rgba{0, 0, 255, 255});
-  CHECK(sheet.at(28 + 10, 34 + 5) == o.background);
+  CHECK(sheet.at(4 + 10, 4 + row + 5) == Rgba{0, 0, 255, 255});
+  CHECK(sheet.at(28 + 10, 4 + row + 5) == o.background);
   CHECK_THROWS_WITH(contact_sheet(frames, {"a"}), doctest::Contains("1 captions for 3 frames"));
   CHECK_THROWS_WITH(contact_sheet({}, {}), doctest::Contains("no frames"));
 }

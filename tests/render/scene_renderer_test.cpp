@@ -47,6 +47,7 @@ TEST_CASE("top-down frame: ego and occluder colours where they stand, background
   o.height = 360;
   o.legend = false;
   o.caption = false;
+  o.rival_ids = false;  // the id would sit on the rival's roof centre
   const auto snap = make_snapshot();
   for (bool occluders : {true, false}) {
     const auto scene = make_scene(occluders);
@@ -83,7 +84,7 @@ TEST_CASE("top-down frame: ego and occluder colours where they stand, background
   }
 }
 
-TEST_CASE("overlays: sight rays red up to the hit point, green when clear; route drawn") {
+TEST_CASE("overlays: sight rays black up to the hit point, white when clear; route dashed") {
   SceneRenderer renderer(640, 360);
   FrameOptions o;
   o.width = 640;
@@ -99,8 +100,10 @@ TEST_CASE("overlays: sight rays red up to the hit point, green when clear; route
   CHECK(pixel_at(img, cam, {(1.75 - 12) / 2, (-9 - 6) / 2.0}) == colours::ray_blocked);
   // Three quarters along the clear ray to (30,-1.75).
   CHECK(pixel_at(img, cam, {1.75 + 0.75 * 28.25, -9 + 0.75 * 7.25}) == colours::ray_clear);
-  // The route on the stem south of the ego.
-  CHECK(pixel_at(img, cam, {1.75, -30}) == colours::route);
+  // The route on the stem south of the ego: dashes of 2 m every 3.5 m from
+  // its start at y = -40: -29.5..-27.5 drawn, the gap -31..-29.5 not.
+  CHECK(pixel_at(img, cam, {1.75, -28.5}) == colours::route);
+  CHECK(pixel_at(img, cam, {1.75, -30.2}) == colours::road);
   CHECK_THROWS_WITH(parse_overlays("rays,sky"), doctest::Contains("unknown overlay 'sky'"));
 }
 
@@ -132,6 +135,7 @@ FrameOptions bare(int w = 640, int h = 360) {
   o.height = h;
   o.legend = false;
   o.caption = false;
+  o.rival_ids = false;
   return o;
 }
 efsim::sim::BodySnapshot rival(int id, efsim::sim::Vec2 p, bool perceived) {
@@ -145,16 +149,19 @@ efsim::sim::BodySnapshot rival(int id, efsim::sim::Vec2 p, bool perceived) {
 }
 }  // namespace
 
-TEST_CASE("top-down framing: --extent metres to the nearer edge, shifted only to keep the ego in") {
+TEST_CASE("top-down framing: --extent metres to the nearer edge, no empty north, shifted to keep the ego in") {
   const auto scene = make_scene();
   auto snap = make_snapshot();
   FrameOptions o = bare();
   o.extent = 20;  // 360 px / 40 m = 9 px per metre
   Camera cam = SceneRenderer::camera(scene, snap, o);
-  CHECK(cam.project(Vec3{0, 0, 0}).x == doctest::Approx(320));  // junction centred
-  CHECK(cam.project(Vec3{0, 0, 0}).y == doctest::Approx(180));
+  CHECK(cam.project(Vec3{0, 0, 0}).x == doctest::Approx(320));  // junction centred across
+  // Nothing north of the through road (its edge at y = 3.5): the top edge
+  // sits frame_margin = 8 m above it, so the centre is at y = 11.5 - 20.
+  CHECK(cam.project(Vec3{0, 0, 0}).y == doctest::Approx(180 - 8.5 * 9));
+  CHECK(cam.project(Vec3{0, 11.5, 0}).y == doctest::Approx(0));
   CHECK(cam.project(Vec3{10, 10, 0}).x == doctest::Approx(410));
-  CHECK(cam.project(Vec3{10, 10, 0}).y == doctest::Approx(90));
+  CHECK(cam.project(Vec3{10, 10, 0}).y == doctest::Approx(180 - 18.5 * 9));
   // The ego 40 m down the stem: the centre moves to y = -40 + 20 - 7 = -27
   // (7 m margin), x stays on the junction.
   snap.vehicles[0].box.pose.p = {1.75, -40};
@@ -226,7 +233,7 @@ TEST_CASE("badges: one line each, no two overlapping, clear of the ego; deciding
   FrameOptions o = bare();
   o.caption = true;
   o.legend = true;
-  o.text_scale = 1;
+  o.text_size = 10;
   o.overlays = parse_overlays("dcs");
   o.ego_action = "stop";
   const auto scene = make_scene();
@@ -236,13 +243,13 @@ TEST_CASE("badges: one line each, no two overlapping, clear of the ego; deciding
   o.badges.push_back({3, "go", "rv=before .70 blk=no .90 los=no .55", false});
   for (int k = 0; k < 5; ++k)
     o.badges.push_back({10 + k, k == 2 ? "stop" : "go", "rv=at .62 blk=yes .81 los=no .55", k == 2});
-  const auto placed = SceneRenderer::place_badges(scene, snap, o);
+  const auto placed = renderer.place_badges(scene, snap, o);
   REQUIRE(placed.size() == 6);
-  const Camera cam = SceneRenderer::camera(scene, snap, o);
+  const Camera cam = renderer.frame_camera(scene, snap, o);
   Pixel e0 = cam.project(Vec3{1.75 - 1.5, -10 - 2.9, 0}), e1 = cam.project(Vec3{1.75 + 1.5, -10 + 2.9, 1.5});
   for (std::size_t i = 0; i < placed.size(); ++i) {
     const auto& a = placed[i];
-    CHECK(a.h == (kCellHeight - 1) + 2);  // one line of text plus its pad
+    CHECK(a.h == Font().line_height(10) + 2);  // one line of text plus its pad (1 px each side)
     CHECK(a.label.find('\n') == std::string::npos);
     CHECK(a.x >= 0);
     CHECK(a.x + a.w <= 640);

@@ -47,7 +47,7 @@ render::EpisodeSnapshots snapshots_of(std::shared_ptr<const agents::Scenario> sc
     // Native size in the contact sheet (no down-scaling), so text stays legible.
     o.width = 640;
     o.height = 360;
-    o.text_scale = 1;
+    o.text_size = 12;
     o.overlays = render::parse_overlays("route,dcs");
     experiment::FrameCapture capture({}, 2.0, o);
     agents::run_episode(*scenario, agents::select_environment(*scenario, env), seed, pomdp, policy, {}, &capture);

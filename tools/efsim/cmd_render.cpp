@@ -64,7 +64,7 @@ void add_render(CLI::App& app) {
       "render", "Run one seeded episode and write offscreen snapshots (PNG) at chosen times, "
                 "plus contact_sheet.png.");
   struct Args {
-    std::string world, env, model, at, view = "topdown", size = "1280x720", overlays, out;
+    std::string world, env, model, at, view = "topdown", size = "1280x720", overlays, out, policy = "modia";
     std::uint64_t seed = 0;
     double every = 0;
     double extent = render::FrameOptions{}.extent;
@@ -74,7 +74,9 @@ void add_render(CLI::App& app) {
   cmd->add_option("--world", a->world, "World file (XML), e.g. worlds/t_intersection.xml")->required()->check(CLI::ExistingFile);
   cmd->add_option("--env", a->env, "Environment VIS-DENSITY-BEHAVIOR, e.g. no-low-normal")->required();
   cmd->add_option("--seed", a->seed, "Scenario seed")->required();
-  cmd->add_option("--model", a->model, "Model file (JSON) for MODIA; default: the prior model");
+  cmd->add_option("--model", a->model, "Model file (JSON) for MODIA; default: the prior model")->check(CLI::ExistingFile);
+  cmd->add_option("--policy", a->policy, "Ego policy: modia | always-go (ignores rivals, obeys the stop sign)")
+      ->check(CLI::IsMember({"modia", "always-go"}))->capture_default_str();
   auto* at = cmd->add_option("--at", a->at, "Comma-separated times in seconds, e.g. 0,6.3,12 (the first step at or after each)");
   auto* every = cmd->add_option("--every", a->every, "Snapshot every DT seconds from t = 0")->check(CLI::PositiveNumber);
   at->excludes(every);
@@ -108,16 +110,23 @@ void add_render(CLI::App& app) {
                                         : planner::load_model_pomdp(a->model);
     const auto policy = planner::solve_qmdp(pomdp);
     std::filesystem::create_directories(a->out);
+    const std::string model_name = a->model.empty() ? "prior" : std::filesystem::path(a->model).filename().string();
+    o.header = a->env + "   seed " + std::to_string(a->seed) + "   model " + model_name + "   policy " + a->policy;
     experiment::FrameCapture capture(times, a->every, o, a->out);
     agents::EpisodeOptions eo;
-    eo.record_rays = o.overlays.rays;
+    eo.policy = agents::parse_ego_policy(a->policy);
+    // Rays also mark the hidden road points (FrameOptions::hidden_region).
+    eo.record_rays = o.overlays.rays || o.hidden_region;
     const auto result = agents::run_episode(scenario, env, a->seed, pomdp, policy, eo, &capture);
     for (const auto& p : capture.written()) std::cout << p.string() << "\n";
     for (double t : capture.missed())
       std::cerr << "efsim: warning: the episode ended (" << agents::outcome_name(result.outcome)
                 << " at " << result.metrics.total_time << " s) before t = " << t << " s\n";
     if (capture.frames().empty()) throw std::runtime_error("render: no frame was captured");
-    const auto sheet = render::contact_sheet(capture.frames(), capture.captions());
+    render::ContactSheetOptions cs;
+    cs.header = o.header + "   outcome " + agents::outcome_name(result.outcome) + " at " +
+                std::to_string(result.metrics.total_time).substr(0, std::to_string(result.metrics.total_time).find('.') + 3) + " s";
+    const auto sheet = render::contact_sheet(capture.frames(), capture.captions(), cs);
     render::write_png(std::filesystem::path(a->out) / "contact_sheet.png", sheet);
     std::cout << (std::filesystem::path(a->out) / "contact_sheet.png").string() << "\n";
   });

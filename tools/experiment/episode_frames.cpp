@@ -31,6 +31,16 @@ std::string badge_belief_text(const std::vector<planner::FactorMarginal>& margin
   return out;
 }
 
+std::string ego_activity(planner::Action applied, double speed, double accel, bool released) {
+  constexpr double kStopped = 0.1, kBraking = -0.3, kAccelerating = 0.3;  // m/s, m/s², m/s²
+  std::string what;
+  if (speed < kStopped && accel > kBraking) what = released ? "stopped" : "holding at the line";
+  else if (accel < kBraking) what = released ? "braking" : "braking for the line";
+  else if (accel > kAccelerating) what = "accelerating";
+  else what = "cruising";
+  return std::string(planner::action_name(applied)) + " (" + what + ")";
+}
+
 std::string frame_file_name(double t) {
   char b[32];
   std::snprintf(b, sizeof b, "t%06.2f.png", t);
@@ -43,9 +53,27 @@ FrameCapture::FrameCapture(std::vector<double> times, double every, render::Fram
       renderer_(options_.width, options_.height) {}
 
 void FrameCapture::on_step(const agents::StepView& v) {
-  if (!want(v.t)) return;
+  const double speed = v.ego ? v.ego->speed : 0;
+  const double accel = prev_t_ >= 0 && v.t > prev_t_ ? (speed - prev_speed_) / (v.t - prev_t_) : 0;
+  const double dt = prev_t_ >= 0 ? v.t - prev_t_ : 0;
+  prev_t_ = v.t;
+  prev_speed_ = speed;
+  const bool collided = v.collided_with >= 0;
+  bool wanted = want(v.t);
+  if (collided) {
+    // The last step: its poses are those at t + dt, where the contact is.
+    // Times up to there are reached by this frame.
+    while (next_ < times_.size() && times_[next_] <= v.t + dt + 1e-6) ++next_;
+    wanted = true;
+  }
+  if (!wanted) return;
   render::FrameOptions o = options_;
-  o.ego_action = planner::action_name(v.applied);
+  o.ego_action = ego_activity(v.applied, speed, accel, v.released);
+  if (v.percept) o.eye = v.percept->eye.p;
+  if (collided) {
+    o.collided_with = v.collided_with;
+    o.outcome = "collision with rival " + std::to_string(v.collided_with) + " (the episode ends here)";
+  }
   if (v.decision && v.components) {
     const auto& space = planner::stop_uncontrolled_space();
     for (const auto& dc : v.decision->dcs) {
@@ -63,8 +91,8 @@ void FrameCapture::on_step(const agents::StepView& v) {
     written_.push_back(path);
   }
   frames_.push_back(std::move(img));
-  char cap[48];
-  std::snprintf(cap, sizeof cap, "t = %.2f s  %s", v.t, o.ego_action.c_str());
+  char cap[96];
+  std::snprintf(cap, sizeof cap, "t = %.2f s  %s%s", v.t, o.ego_action.c_str(), collided ? "  COLLISION" : "");
   captions_.push_back(cap);
 }
 

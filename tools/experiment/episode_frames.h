@@ -17,6 +17,11 @@ namespace efsim::experiment {
 class FrameCapture : public agents::StepObserver {
  public:
   // `out` empty: keep frames in memory only; else also write OUT/tNNN.NN.png.
+  // options.header (environment, seed, model, policy) is drawn on every
+  // frame; the rest of the header, the ego's label and the eye come from
+  // each step. The colliding step is always captured (it ends the episode),
+  // marked, with the outcome in its header; requested times up to the end of
+  // that step count as reached.
   FrameCapture(std::vector<double> times, double every, render::FrameOptions options,
                std::filesystem::path out = {});
   void on_step(const agents::StepView& v) override;
@@ -28,6 +33,7 @@ class FrameCapture : public agents::StepObserver {
 
  private:
   bool want(double t);
+  double prev_t_ = -1, prev_speed_ = 0;  // the previous step, for the ego's acceleration
   std::vector<double> times_;
   std::size_t next_ = 0;
   double every_ = 0, next_every_ = 0;
@@ -43,6 +49,14 @@ class FrameCapture : public agents::StepObserver {
 // rival's position, blocking and line of sight with two-decimal
 // probabilities, e.g. "rv=at .62 blk=yes .81 los=no .55".
 std::string badge_belief_text(const std::vector<planner::FactorMarginal>& marginals);
+
+// What the ego does, for its label: the applied action and, in brackets,
+// its motion: "go (braking for the line)", "stop (holding at the line)",
+// "go (accelerating)", "edge (cruising)". accel in m/s² (from the speed
+// change over the last step); braking / accelerating beyond ±0.3 m/s²,
+// stopped below 0.1 m/s. "for the line" / "at the line" while the stop-sign
+// rule has not released the ego.
+std::string ego_activity(planner::Action applied, double speed, double accel, bool released);
 
 // "t006.30.png": frames sort by time.
 std::string frame_file_name(double t);
