@@ -45,6 +45,8 @@ find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OSMesa only: linking libGL beside it makes glGetString return NULL.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Video (render/video.cpp): FFmpeg's encoding libraries.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 
 # Every target includes from the project root: #include "planner/qmdp.h".
 include_directories(${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@
 #include "render/image.h"
 #include "render/policy_map.h"
 #include "render/scene_renderer.h"
+#include "render/video.h"
 #include "tools/efsim/commands.h"
 #include "tools/experiment/episode_frames.h"
 #include "worlds/world_file.h"
@@ -65,8 +66,9 @@ void add_render(CLI::App& app) {
                 "plus contact_sheet.png.");
   struct Args {
     std::string world, env, model, at, view = "topdown", size = "1280x720", overlays, out, policy = "modia";
+    std::string video;
     std::uint64_t seed = 0;
-    double every = 0;
+    double every = 0, speed = 1;
     double extent = render::FrameOptions{}.extent;
     int max_badges = render::FrameOptions{}.max_badges;
   };
@@ -80,6 +82,11 @@ void add_render(CLI::App& app) {
   auto* at = cmd->add_option("--at", a->at, "Comma-separated times in seconds, e.g. 0,6.3,12 (the first step at or after each)");
   auto* every = cmd->add_option("--every", a->every, "Snapshot every DT seconds from t = 0")->check(CLI::PositiveNumber);
   at->excludes(every);
+  auto* video = cmd->add_option("--video", a->video,
+                                "Also write the whole episode as an MP4 (H.264 if libx264 is there, else MPEG-4 "
+                                "Part 2), one frame per step with the same overlays; --at/--every then optional");
+  cmd->add_option("--speed", a->speed, "With --video: playback speed (1 = real time, 2 = twice as fast)")
+      ->check(CLI::Range(0.1, 8.0))->capture_default_str();
   cmd->add_option("--view", a->view, "Camera: topdown or chase")->check(CLI::IsMember({"topdown", "chase"}))->capture_default_str();
   cmd->add_option("--size", a->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--overlays", a->overlays,
@@ -93,10 +100,11 @@ void add_render(CLI::App& app) {
   cmd->add_option("--max-badges", a->max_badges,
                   "With --overlays dcs: at most this many DC badges (the deciding DC always shown)")
       ->check(CLI::Range(1, 100))->capture_default_str();
-  cmd->add_option("--out", a->out, "Output folder (created)")->required();
-  cmd->callback([a, at, every] {
-    if (at->count() == 0 && every->count() == 0)
-      throw CLI::RequiredError("--at or --every");
+  cmd->add_option("--out", a->out, "Output folder (created) for the snapshots and contact_sheet.png");
+  cmd->callback([a, at, every, video] {
+    if (at->count() == 0 && every->count() == 0 && video->count() == 0)
+      throw CLI::RequiredError("--at, --every or --video");
+    if ((at->count() || every->count()) && a->out.empty()) throw CLI::RequiredError("--out");
     render::FrameOptions o;
     o.view = render::parse_view(a->view);
     std::tie(o.width, o.height) = parse_size(a->size);
@@ -109,7 +117,7 @@ void add_render(CLI::App& app) {
     const auto pomdp = a->model.empty() ? planner::make_stop_uncontrolled(planner::StopUncontrolledParams{})
                                         : planner::load_model_pomdp(a->model);
     const auto policy = planner::solve_qmdp(pomdp);
-    std::filesystem::create_directories(a->out);
+    if (!a->out.empty()) std::filesystem::create_directories(a->out);
     const std::string model_name = a->model.empty() ? "prior" : std::filesystem::path(a->model).filename().string();
     o.header = a->env + "   seed " + std::to_string(a->seed) + "   model " + model_name + "   policy " + a->policy;
     experiment::FrameCapture capture(times, a->every, o, a->out);
@@ -117,12 +125,32 @@ void add_render(CLI::App& app) {
     eo.policy = agents::parse_ego_policy(a->policy);
     // Rays also mark the hidden road points (FrameOptions::hidden_region).
     eo.record_rays = o.overlays.rays || o.hidden_region;
+    std::unique_ptr<render::VideoWriter> writer;
+    if (!a->video.empty()) {
+      render::VideoOptions vo;
+      // Frames per second = speed / dt, as a rational in milli-units (dt = 0.05 s, speed 1: 20 fps).
+      vo.fps_num = static_cast<int>(std::lround(a->speed * 1000));
+      vo.fps_den = static_cast<int>(std::lround(scenario.episode.dt_s * 1000));
+      if (const auto parent = std::filesystem::path(a->video).parent_path(); !parent.empty())
+        std::filesystem::create_directories(parent);
+      writer = std::make_unique<render::VideoWriter>(a->video, o.width, o.height, vo);
+      capture.set_video(writer.get());
+    }
     const auto result = agents::run_episode(scenario, env, a->seed, pomdp, policy, eo, &capture);
+    if (writer) {
+      writer->finish();
+      std::cout << a->video << "\n";
+      std::cerr << "efsim: " << a->video << ": " << writer->frames() << " frames (" << writer->codec_name()
+                << ")\n";
+    }
     for (const auto& p : capture.written()) std::cout << p.string() << "\n";
     for (double t : capture.missed())
       std::cerr << "efsim: warning: the episode ended (" << agents::outcome_name(result.outcome)
                 << " at " << result.metrics.total_time << " s) before t = " << t << " s\n";
-    if (capture.frames().empty()) throw std::runtime_error("render: no frame was captured");
+    if (capture.frames().empty()) {
+      if (writer) return;  // only the video was asked for
+      throw std::runtime_error("render: no frame was captured");
+    }
     render::ContactSheetOptions cs;
     cs.header = o.header + "   outcome " + agents::outcome_name(result.outcome) + " at " +
                 std::to_string(result.metrics.total_time).substr(0, std::to_string(result.metrics.total_time).find('.') + 3) + " s";

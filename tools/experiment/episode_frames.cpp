@@ -66,7 +66,7 @@ void FrameCapture::on_step(const agents::StepView& v) {
     while (next_ < times_.size() && times_[next_] <= v.t + dt + 1e-6) ++next_;
     wanted = true;
   }
-  if (!wanted) return;
+  if (!wanted && !video_) return;
   render::FrameOptions o = options_;
   o.ego_action = ego_activity(v.applied, speed, accel, v.released);
   if (v.percept) o.eye = v.percept->eye.p;
@@ -85,6 +85,8 @@ void FrameCapture::on_step(const agents::StepView& v) {
     }
   }
   auto img = renderer_.render(*v.scene, *v.snapshot, o);
+  if (video_) video_->add(img);
+  if (!wanted) return;
   if (!out_.empty()) {
     const auto path = out_ / frame_file_name(v.t);
     render::write_png(path, img);

@@ -11,6 +11,7 @@
 #include "planner/belief_summary.h"
 #include "render/image.h"
 #include "render/scene_renderer.h"
+#include "render/video.h"
 
 namespace efsim::experiment {
 
@@ -25,6 +26,9 @@ class FrameCapture : public agents::StepObserver {
   FrameCapture(std::vector<double> times, double every, render::FrameOptions options,
                std::filesystem::path out = {});
   void on_step(const agents::StepView& v) override;
+  // Also render every step into `video` (not owned; nullptr = none), with
+  // the same overlays, header and labels as the snapshots.
+  void set_video(render::VideoWriter* video) { video_ = video; }
 
   const std::vector<render::Image>& frames() const { return frames_; }
   const std::vector<std::string>& captions() const { return captions_; }
@@ -40,6 +44,7 @@ class FrameCapture : public agents::StepObserver {
   render::FrameOptions options_;
   std::filesystem::path out_;
   render::SceneRenderer renderer_;
+  render::VideoWriter* video_ = nullptr;
   std::vector<render::Image> frames_;
   std::vector<std::string> captions_;
   std::vector<std::filesystem::path> written_;
