@@ -66,6 +66,9 @@ constexpr double kPerceivedRing = 0.35, kEgoRingInner = 0.3, kEgoRingOuter = 0.6
 // How close (m) to the frame edge the top-down view lets the ego come before
 // the frame shifts to keep it in view (leaves room for the legend rows).
 constexpr double kEgoFrameMargin = 7;
+// Badge rows tried on each side of a rival while avoiding vehicles, roads and
+// occluders, before covering them is allowed.
+constexpr int kOpenRows = 3;
 
 Rgba shade(Rgba c, double k) {
   auto f = [k](std::uint8_t v) { return static_cast<std::uint8_t>(std::clamp(v * k, 0.0, 255.0)); };
@@ -718,7 +721,9 @@ FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& sna
     // placed before and whose box no earlier leader line crosses.
     bool placed = false;
     for (int pass = 0; pass < 2 && !placed; ++pass)
-      for (int k = 0; !placed; ++k) {
+      // The first pass stays within kOpenRows rows of the rival (an open spot
+      // far away makes a leader across the frame); the second goes further.
+      for (int k = 0; !placed && (pass == 1 || k < kOpenRows); ++k) {
         bool in_frame = false;
         for (int side = 0; side < 2 && !placed; ++side) {
           const int by = side == 0 ? r.y - gap - p.h - k * (p.h + gap) : r.y + r.h + gap + k * (p.h + gap);
