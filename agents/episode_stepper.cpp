@@ -258,12 +258,15 @@ planner::Action EpisodeStepper::advance(planner::Action wanted) {
   s.res.metrics.discomfort += std::abs(ego.accel()) * dt;
   double nearest = std::numeric_limits<double>::infinity();
   bool collided = false;
+  int collided_with = -1;  // for the observer: which rival (the first in traffic order)
   for (const auto& r : s.traffic.rivals()) {
     const double d = (r.box.pose.p - ego_box.pose.p).norm();
     nearest = std::min(nearest, d);
     if (d < 0.5 * (r.box.length + ego_box.length) + 0.5 * (r.box.width + ego_box.width) &&
-        sim::overlaps(r.box, ego_box))
+        sim::overlaps(r.box, ego_box)) {
+      if (!collided) collided_with = r.id;
       collided = true;
+    }
   }
   s.min_dist = std::min(s.min_dist, nearest);
 
@@ -303,6 +306,7 @@ planner::Action EpisodeStepper::advance(planner::Action wanted) {
     v.released = s.released_at_observe;
     v.applied = applied;
     v.traffic = &s.traffic;
+    v.collided_with = collided_with;
     s.observer->on_step(v);
   }
   s.prev = applied;

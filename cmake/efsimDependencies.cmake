@@ -24,10 +24,15 @@ if(NOT TARGET efsim::bullet)
 endif()
 efsim_find_dependency(tinyxml2 CONFIG)
 efsim_find_dependency(PNG)
+efsim_find_dependency(Freetype)   # render/text.cpp
 efsim_find_dependency(nlohmann_json CONFIG)
 efsim_find_dependency(OpenMP)
 efsim_find_dependency(PkgConfig)
 # OSMesa only: linking libGL beside it makes glGetString return NULL.
 if(NOT TARGET PkgConfig::OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
+# Video (render/video.cpp): FFmpeg's encoding libraries.
+if(NOT TARGET PkgConfig::FFMPEG)
+  pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 endif()
