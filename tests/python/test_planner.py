@@ -56,10 +56,10 @@ def test_learn_and_filter(world, prior):
 
 
 def test_render_frame(world, prior):
-    env = efsim.Env(world, "no-low-normal", model=prior, render_size=(160, 90))
+    env = efsim.Env(world, "no-low-normal", model=prior, render_size=(320, 180))
     env.reset(seed=0)
     for _ in range(20):
         env.step(None)
     img = env.render()
-    assert img.shape == (90, 160, 4) and img.dtype == np.uint8
+    assert img.shape == (180, 320, 4) and img.dtype == np.uint8
     assert len(np.unique(img.reshape(-1, 4), axis=0)) > 3  # road, buildings, cars: not a blank frame
