@@ -30,6 +30,9 @@ TEST_CASE("view: an episode run here and its trace give the same page, and two t
   CHECK(a.find("\"explain\":[") != std::string::npos);
   CHECK(a.substr(a.find("\"explain\":["), 2000) == b.substr(b.find("\"explain\":["), 2000));
   CHECK_FALSE(std::filesystem::exists(d / "a.html.tmp"));
+  // Same inputs, same bytes.
+  REQUIRE(run_efsim("view --trace " + q(d / "t.jsonl") + " --label ep8 --out " + q(d / "b2.html")).status == 0);
+  CHECK(read_text(d / "b2.html") == b);
 
   REQUIRE(run_efsim("trace --world " + world() + " --env no-med-normal --seed 8 --policy always-go --out " + q(d / "g.jsonl")).status == 0);
   const auto cmp = run_efsim("view --trace " + q(d / "t.jsonl") + " --trace " + q(d / "g.jsonl") +
