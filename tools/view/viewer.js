@@ -163,7 +163,7 @@
       if (id === deciding) poly(ctx, sc, corners(rs[p + 1], rs[p + 2], rs[p + 3], info[0] + 1.2, info[1] + 1.2), null, C.black, 2.5);
       const q = toScreen(sc, rs[p + 1], rs[p + 2]);
       ctx.fillStyle = C.black; ctx.font = '11px monospace';
-      ctx.fillText(String(id) + (run.dcs[id] && run.dcs[id].steps.includes(i) ? '' : ''), q[0] + 6, q[1] - 6);
+      ctx.fillText(String(id), q[0] + 6, q[1] - 6);
     }
     // The ego: blue, with its heading.
     const ox = run.ego[4 * i], oy = run.ego[4 * i + 1], oyaw = run.ego[4 * i + 2];
