@@ -47,6 +47,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # Video (render/video.cpp): FFmpeg's encoding libraries.
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+# Vector figures (render/figure.cpp): SVG, PDF and PNG through cairo.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # Every target includes from the project root: #include "planner/qmdp.h".
 include_directories(${PROJECT_SOURCE_DIR})

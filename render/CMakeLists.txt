@@ -1,8 +1,8 @@
 # efsim_render: OSMesa offscreen snapshots, images/PNG, FreeType text, MP4 video (FFmpeg), cameras,
-# SVG plots and policy maps. Depends on sim (snapshot types) and planner
+# cairo figures (SVG/PDF/PNG), SVG plots and policy maps. Depends on sim (snapshot types) and planner
 # (policy maps). OSMesa only: linking libGL beside it makes glGetString NULL.
 file(GLOB EFSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(efsim_render STATIC ${EFSIM_RENDER_SOURCES})
 target_link_libraries(efsim_render PUBLIC efsim_sim efsim_planner PkgConfig::OSMESA PNG::PNG Freetype::Freetype
-                      PkgConfig::FFMPEG
+                      PkgConfig::FFMPEG PkgConfig::CAIRO
                       nlohmann_json::nlohmann_json)

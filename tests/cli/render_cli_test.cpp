@@ -38,14 +38,17 @@ int count_lines(const std::string& s) {
 
 }  // namespace
 
-TEST_CASE("policy-map --prior writes a PNG and a CSV with a row per cell") {
+TEST_CASE("policy-map --prior writes PNG, SVG and PDF and a CSV with a row per cell") {
   TempDir tmp;
   const auto r = run_efsim("policy-map --prior --resolution 20 --los no --aggr normal --out '" +
                            (tmp / "pm").string() + "'");
   REQUIRE_MESSAGE(r.status == 0, r.err);
+  // One panel: (58 + 240 + 16 + 86) x (34 + 170 + 52) points at 2 px per point.
   const auto img = efsim::render::read_png(tmp / "pm" / "policy_map.png");
-  CHECK(img.width == 900);
-  CHECK(img.height == 460);
+  CHECK(img.width == 800);
+  CHECK(img.height == 512);
+  CHECK(read_text(tmp / "pm" / "policy_map.svg").find("<svg") != std::string::npos);
+  CHECK(read_text(tmp / "pm" / "policy_map.pdf").rfind("%PDF", 0) == 0);
   const auto csv = read_text(tmp / "pm" / "policy_map.csv");
   CHECK(count_lines(csv) == 1 + 20 * 20);
   CHECK(r.out.find("stop ") != std::string::npos);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -13,8 +15,10 @@
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
+#include "render/episode_figure.h"
 #include "render/episode_plots.h"
 #include "render/image.h"
+#include "render/policy_figure.h"
 #include "render/policy_map.h"
 #include "render/scene_renderer.h"
 #include "render/video.h"
@@ -160,62 +164,125 @@ void add_render(CLI::App& app) {
   });
 }
 
+// --los / --aggr defaults from an environment name VIS-DENSITY-BEHAVIOR
+// (e.g. "no-low-normal": line of sight no, rival normal); the prior model's
+// and an unparsable name's: no / normal.
+std::pair<std::string, std::string> los_aggr_of_env(const std::string& env) {
+  const auto a = env.find('-'), b = env.rfind('-');
+  if (a == std::string::npos || b == a) return {"no", "normal"};
+  const std::string vis = env.substr(0, a), beh = env.substr(b + 1);
+  return {vis == "yes" ? "yes" : "no",
+          beh == "cautious" || beh == "aggressive" ? beh : std::string("normal")};
+}
+
 void add_policy_map(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "policy-map",
-      "Draw the QMDP policy over beliefs with the ego at the stop sign (paper Fig. 4): "
-      "x = rival position 1..4 (before, at, inside, after; mixed between neighbours), "
-      "y = blocking 1..2 (1 = yes at the bottom, 2 = no at the top). Writes "
-      "DIR/policy_map.png and DIR/policy_map.csv.");
+      "Draw the QMDP policy over beliefs with the ego at the stop sign (paper Fig. 4), one panel per "
+      "model side by side with a shared legend: x = rival position (before, at, inside, after; mixed "
+      "between neighbours), y = P(blocking) 0..1. Writes DIR/policy_map.{png,svg,pdf} (--format) and "
+      "DIR/policy_map.csv (the first panel's cells; policy_map_2.csv ... for the others).");
   struct Args {
     bool prior = false;
-    std::string model, aggr = "normal", los = "no", out;
+    std::vector<std::string> models, labels;
+    std::string aggr, los, out, format = "png,svg,pdf";
     int resolution = 120;
   };
   auto a = std::make_shared<Args>();
-  auto* prior = cmd->add_flag("--prior", a->prior, "Use the prior stop-uncontrolled model (SPEC defaults)");
-  auto* model = cmd->add_option("--model", a->model, "Model file (JSON) from efsim learn / filter")->check(CLI::ExistingFile);
-  prior->excludes(model);
-  cmd->add_option("--aggr", a->aggr, "Rival aggressiveness held fixed")
-      ->check(CLI::IsMember({"cautious", "normal", "aggressive"}))->capture_default_str();
-  cmd->add_option("--los", a->los, "Clear line of sight held fixed")->check(CLI::IsMember({"yes", "no"}))->capture_default_str();
-  cmd->add_option("--resolution", a->resolution, "Grid cells per axis")->check(CLI::Range(2, 1000))->capture_default_str();
+  auto* prior = cmd->add_flag("--prior", a->prior, "A panel of the prior stop-uncontrolled model (SPEC defaults), first");
+  auto* model = cmd->add_option("--model", a->models, "Model file (JSON) from efsim learn / filter; repeat for more panels")
+                    ->check(CLI::ExistingFile);
+  cmd->add_option("--label", a->labels, "Panel titles, one per panel in order (default: prior / the file names)");
+  cmd->add_option("--aggr", a->aggr,
+                  "Rival aggressiveness held fixed (default: each model's environment; prior: normal)")
+      ->check(CLI::IsMember({"cautious", "normal", "aggressive"}));
+  cmd->add_option("--los", a->los, "Clear line of sight held fixed (default: each model's environment; prior: no)")
+      ->check(CLI::IsMember({"yes", "no"}));
+  cmd->add_option("--resolution", a->resolution, "Grid cells per axis of the CSV")->check(CLI::Range(2, 1000))->capture_default_str();
+  cmd->add_option("--format", a->format, "Comma-separated subset of png,svg,pdf")->capture_default_str();
   cmd->add_option("--out", a->out, "Output folder (created)")->required();
   cmd->callback([a, prior, model] {
     if (prior->count() == 0 && model->count() == 0) throw CLI::RequiredError("--prior or --model");
-    render::PolicyMapOptions o;
-    o.aggressiveness = parse_aggr(a->aggr);
-    o.clear_line_of_sight = a->los == "yes";
-    o.resolution = a->resolution;
-    const auto pomdp = a->prior ? planner::make_stop_uncontrolled(planner::StopUncontrolledParams{})
-                                : planner::load_model_pomdp(a->model);
-    if (!a->prior)
-      o.title = "QMDP policy of " + std::filesystem::path(a->model).filename().string() +
-                ": los " + a->los + ", rival " + a->aggr;
-    const auto map = render::write_policy_map(pomdp, o, a->out);
-    int counts[3] = {0, 0, 0};
-    for (const auto& c : map.cells) ++counts[c.action];
-    const auto n = static_cast<double>(map.cells.size());
-    std::printf("%s\n%s\nstop %.1f%%  edge %.1f%%  go %.1f%%\n",
-                (std::filesystem::path(a->out) / "policy_map.png").c_str(),
-                (std::filesystem::path(a->out) / "policy_map.csv").c_str(), 100 * counts[0] / n,
-                100 * counts[1] / n, 100 * counts[2] / n);
+    const auto formats = render::parse_formats(a->format);
+    struct Source {
+      std::string label, env;
+      planner::Pomdp pomdp;
+    };
+    std::vector<Source> sources;
+    if (a->prior) sources.push_back({"prior", "", planner::make_stop_uncontrolled(planner::StopUncontrolledParams{})});
+    for (const auto& m : a->models) {
+      const auto file = planner::load_model(m);
+      sources.push_back({std::filesystem::path(m).filename().string(), file.env, planner::load_model_pomdp(m)});
+    }
+    if (!a->labels.empty() && a->labels.size() != sources.size())
+      throw std::invalid_argument("--label: " + std::to_string(a->labels.size()) + " labels for " +
+                                  std::to_string(sources.size()) + " panels");
+    std::vector<render::PolicyPanel> panels;
+    const std::filesystem::path out(a->out);
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+      auto [los, aggr] = los_aggr_of_env(sources[k].env);
+      if (!a->los.empty()) los = a->los;
+      if (!a->aggr.empty()) aggr = a->aggr;
+      render::PolicyMapOptions o;
+      o.aggressiveness = parse_aggr(aggr);
+      o.clear_line_of_sight = los == "yes";
+      o.resolution = a->resolution;
+      render::PolicyPanel panel{a->labels.empty() ? sources[k].label + ": los " + los + ", rival " + aggr : a->labels[k],
+                                planner::solve_qmdp(sources[k].pomdp), o};
+      const auto map = render::compute_policy_map(panel.policy, o);
+      const std::string csv = k == 0 ? "policy_map.csv" : "policy_map_" + std::to_string(k + 1) + ".csv";
+      std::filesystem::create_directories(out);
+      render::write_text_file(out / csv, render::policy_map_csv(map));
+      int counts[3] = {0, 0, 0};
+      for (const auto& c : map.cells) ++counts[c.action];
+      const auto n = static_cast<double>(map.cells.size());
+      std::printf("%s\n%s: stop %.1f%%  edge %.1f%%  go %.1f%%\n", (out / csv).c_str(), panel.label.c_str(),
+                  100 * counts[0] / n, 100 * counts[1] / n, 100 * counts[2] / n);
+      panels.push_back(std::move(panel));
+    }
+    for (const auto& p : render::write_policy_figure(panels, out, "policy_map", formats)) std::printf("%s\n", p.c_str());
   });
 }
 
 void add_plot(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "plot", "Plot an episode written by 'efsim run' (paper Fig. 2b-d): speed, time (ego "
-              "position) and visibility profiles and the action timeline, as SVG files.");
+      "plot", "Plot episodes written by 'efsim run' (paper Fig. 2): DIR/profiles.{png,svg,pdf} overlays every "
+              "--episode (speed, ego position and visibility over a shared time axis, events marked: "
+              "stop-sign hold, crossing the line, goal); with one episode also the four single SVG "
+              "profiles and the action timeline.");
   struct Args {
-    std::string episode, out;
+    std::vector<std::string> episodes, labels;
+    std::string out, format = "png,svg,pdf";
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--episode", a->episode, "Episode folder holding trace.csv (and episode.json)")
+  cmd->add_option("--episode", a->episodes, "Episode folder holding trace.csv (and episode.json); repeat to overlay (at most 4)")
       ->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--label", a->labels, "Legend text per --episode, in order (default: the folder names)");
+  cmd->add_option("--format", a->format, "Comma-separated subset of png,svg,pdf for profiles.*")->capture_default_str();
   cmd->add_option("--out", a->out, "Output folder (created)")->required();
   cmd->callback([a] {
-    for (const auto& p : render::write_episode_plots(a->episode, a->out)) std::cout << p.string() << "\n";
+    const auto formats = render::parse_formats(a->format);
+    if (!a->labels.empty() && a->labels.size() != a->episodes.size())
+      throw std::invalid_argument("--label: " + std::to_string(a->labels.size()) + " labels for " +
+                                  std::to_string(a->episodes.size()) + " episodes");
+    std::vector<render::EpisodeCurve> curves;
+    for (std::size_t k = 0; k < a->episodes.size(); ++k) {
+      const std::filesystem::path dir(a->episodes[k]);
+      render::EpisodeCurve c;
+      c.label = a->labels.empty() ? dir.filename().string() : a->labels[k];
+      if (c.label.empty()) c.label = dir.parent_path().filename().string();
+      c.trace = render::read_trace_csv(dir / "trace.csv");
+      if (std::ifstream in(dir / "episode.json"); in) {
+        const std::string text((std::istreambuf_iterator<char>(in)), {});
+        c.goal_reached = text.find("\"outcome\":\"goal\"") != std::string::npos ||
+                         text.find("\"outcome\": \"goal\"") != std::string::npos;
+      }
+      curves.push_back(std::move(c));
+    }
+    if (a->episodes.size() == 1)
+      for (const auto& p : render::write_episode_plots(a->episodes[0], a->out)) std::cout << p.string() << "\n";
+    for (const auto& p : render::write_episode_figure(curves, a->out, "profiles", formats))
+      std::cout << p.string() << "\n";
   });
 }
 
