@@ -68,7 +68,7 @@ std::vector<std::filesystem::path> write_episode_figure(const std::vector<Episod
     for (double v : e.trace.speed) v_max = std::max(v_max, v);
   }
   t_max = std::ceil(t_max);
-  v_max = std::ceil(v_max);
+  v_max = 2 * std::ceil(v_max / 2);  // speed ticks every 2 m/s (labels stay exact)
   constexpr double kLeft = 64, kRight = 150, kTop = 16, kPanelH = 110, kGap = 14, kBottom = 40, kPlotW = 420;
   FigureSize size;
   size.width = kLeft + kPlotW + kRight;
@@ -86,7 +86,7 @@ std::vector<std::filesystem::path> write_episode_figure(const std::vector<Episod
       cairo_set_dash(cr, nullptr, 0, 0);
       set_rgb(cr, 225, 225, 225);
       cairo_set_line_width(cr, 0.6);
-      const int yticks = p == 1 ? 3 : 4;
+      const int yticks = p == 1 ? 3 : p == 0 ? static_cast<int>(v_max / 2) : 4;
       for (int k = 0; k <= yticks; ++k) {
         const double v = lo + (hi - lo) * k / yticks;
         cairo_move_to(cr, kLeft, Y(v));
