@@ -12,6 +12,7 @@
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
+#include "render/policy_figure.h"
 #include "render/policy_map.h"
 #include "render/svg_plot.h"
 
@@ -141,9 +142,11 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
 
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>efsim: Table I report</title>\n"
-       "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+       "<style>body{font-family:sans-serif;max-width:1500px;margin:2em auto;color:#222}"
        "table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 7px;"
-       "text-align:right}th{background:#eee}td.l{text-align:left}.holds{background:#d4f4d4}"
+       "text-align:right;white-space:nowrap}th{background:#eee}td.l{text-align:left}"
+       ".charts{display:flex;flex-wrap:wrap;gap:6px}.charts svg{width:32.5%;min-width:380px;height:auto}"
+       ".sample{display:inline-block;vertical-align:top;margin:0.5em}.holds{background:#d4f4d4}"
        ".does-not-hold{background:#f8d0d0}.undecided{background:#f4f0c8}figure{display:inline-block;margin:0.5em}"
        "figcaption{font-size:13px;text-align:center}img{max-width:100%}</style></head><body>\n";
   h += "<h1>efsim: the Experience Filter experiment (paper Table I)</h1>\n";
@@ -161,12 +164,23 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
     for (const auto& m : kMetrics) h += std::string("<th>") + m[1] + "</th>";
     for (const auto& m : kMetrics) h += std::string("<th>paper: ") + m[1] + "</th>";
     h += "<th>goal</th><th>collided</th><th>deadlock</th><th>timeout</th></tr>\n";
+    // The best (lowest) mean per metric column is bold, over whatever methods the rows hold.
+    std::map<std::string, double> best;
+    for (const auto& r : rows)
+      if (r.at("holdout") == hold)
+        for (const auto& m : kMetrics) {
+          const double v = num(r, std::string(m[0]) + "_mean");
+          if (!best.count(m[0]) || v < best[m[0]]) best[m[0]] = v;
+        }
     for (const auto& r : rows) {
       if (r.at("holdout") != hold) continue;
       h += "<tr><td class=\"l\">" + esc(display(r.at("method"))) + "</td><td>" +
            (r.at("effort") == "0" ? std::string("−") : esc(r.at("effort"))) + "</td>";
-      for (const auto& m : kMetrics)
-        h += "<td>" + fmt(num(r, std::string(m[0]) + "_mean")) + " ± " + fmt(num(r, std::string(m[0]) + "_std")) + "</td>";
+      for (const auto& m : kMetrics) {
+        const double v = num(r, std::string(m[0]) + "_mean");
+        const std::string cell = fmt(v) + " ± " + fmt(num(r, std::string(m[0]) + "_std"));
+        h += "<td>" + (v == best[m[0]] ? "<b>" + cell + "</b>" : cell) + "</td>";
+      }
       for (const auto& m : kMetrics) {
         const auto it = r.find(std::string("paper_") + m[0] + "_mean");
         h += "<td>" + (it != r.end() && !it->second.empty()
@@ -200,13 +214,15 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
   h += "</table>\n";
 
   // Charts: each metric against training effort, one line per method.
-  h += "<h2>Metrics against training effort (" + esc(main_holdout) + ")</h2>\n";
+  h += "<h2>Metrics against training effort (" + esc(main_holdout) + ")</h2>\n"
+       "<p>Solid lines with ± std bars: ours. Dashed: the paper's CARLA numbers for the same method, where the "
+       "results carry them. Explicit training: its mean as a line, ± std as a band.</p>\n<div class=\"charts\">\n";
   for (const auto& m : kMetrics) {
     LineChart chart;
     chart.title = std::string(m[1]) + " (normalized) vs training effort";
     chart.x_label = "training effort E";
     chart.y_label = m[1];
-    std::map<std::string, Series> by_method;
+    std::map<std::string, Series> by_method, paper_by_method;
     double explicit_mean = -1, explicit_std = 0;
     for (const auto& r : rows) {
       if (r.at("holdout") != main_holdout) continue;
@@ -223,6 +239,15 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
       s.x.push_back(num(r, "effort"));
       s.y.push_back(num(r, std::string(m[0]) + "_mean"));
       s.y_err.push_back(num(r, std::string(m[0]) + "_std"));
+      // The paper's value for this method and effort, when the results hold one.
+      if (const auto it = r.find(std::string("paper_") + m[0] + "_mean"); it != r.end() && !it->second.empty()) {
+        auto& p = paper_by_method[method];
+        p.name = "paper: " + s.name;
+        p.colour = s.colour;
+        p.dashed = true;
+        p.x.push_back(num(r, "effort"));
+        p.y.push_back(std::stod(it->second));
+      }
     }
     double lo = 1e9, hi = -1e9;
     for (const auto& [name, s] : by_method)
@@ -242,17 +267,20 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
       chart.x_max = hi + pad;
     }
     chart.y_min = 0;  // normalized metrics: show the scale from 0
+    for (auto& [name, p] : paper_by_method) chart.series.push_back(p);
     if (explicit_mean >= 0 && lo <= hi) {
       Series e;
       e.name = "Explicit training";
       e.colour = method_colour("explicit-training");
-      e.x = {lo, hi};
+      e.x = {chart.x_min.value_or(lo), chart.x_max.value_or(hi)};
       e.y = {explicit_mean, explicit_mean};
       e.y_err = {explicit_std, explicit_std};
+      e.band = true;  // a reference level, not data points at two efforts
       chart.series.push_back(e);
     }
     h += line_chart_svg(chart) + "\n";
   }
+  h += "</div>\n";
 
   // Policy maps of the prior, the Experience Filter at the largest effort and
   // the explicitly trained model (paper Fig. 4).
@@ -265,28 +293,36 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
   if (fs::exists(ef)) maps.push_back({"Experience Filter, E = " + std::to_string(max_effort) + " (" + sample_env + ")", ef});
   const fs::path ex = o.results / "models" / sample_env / "explicit-training.json";
   if (fs::exists(ex)) maps.push_back({"Explicit training (" + sample_env + ")", ex});
-  h += "<h2>Policy maps: ego at the stop sign, line of sight no, rival normal</h2>\n";
-  for (std::size_t i = 0; i < maps.size(); ++i) {
-    const planner::Pomdp pomdp =
-        maps[i].model.empty() ? planner::make_stop_uncontrolled() : planner::load_model_pomdp(maps[i].model.string());
-    PolicyMapOptions po;
-    po.title = maps[i].caption;
-    po.resolution = 90;
-    const auto map = compute_policy_map(planner::solve_qmdp(pomdp), po);
-    const std::string name = "policy_map_" + std::to_string(i) + ".png";
-    write_png(files_dir / name, draw_policy_map(map, po));
-    written.push_back(files_dir / name);
-    h += "<figure><img src=\"" + esc(rel + name) + "\" alt=\"policy map\"><figcaption>" + esc(maps[i].caption) +
-         "</figcaption></figure>\n";
+  h += "<h2>Policy maps: ego at the stop sign, line of sight no, rival normal (paper Fig. 4)</h2>\n";
+  {
+    std::vector<PolicyPanel> panels;
+    for (const auto& m : maps) {
+      const planner::Pomdp pomdp =
+          m.model.empty() ? planner::make_stop_uncontrolled() : planner::load_model_pomdp(m.model.string());
+      panels.push_back({m.caption, planner::solve_qmdp(pomdp), PolicyMapOptions{}});
+    }
+    // One figure, the panels side by side with a shared legend; the SVG and
+    // PDF beside it for papers.
+    for (const auto& f : write_policy_figure(panels, files_dir, "policy_maps", parse_formats("png,svg,pdf")))
+      written.push_back(f);
+    h += "<figure><img src=\"" + esc(rel + "policy_maps.png") + "\" alt=\"policy maps\" style=\"max-width:" +
+         std::to_string(static_cast<int>(std::min<std::size_t>(maps.size(), 3) * 400 + 120)) +
+         "px\"><figcaption>" + "also as <a href=\"" + esc(rel + "policy_maps.svg") + "\">SVG</a> and <a href=\"" +
+         esc(rel + "policy_maps.pdf") + "\">PDF</a></figcaption></figure>\n";
   }
 
   // Snapshots of one evaluation episode per method, at the largest effort.
   if (o.snapshots) {
     h += "<h2>A sample episode per method (" + esc(sample_env) + ", seed " + std::to_string(o.snapshot_seed) + ")</h2>\n";
-    for (const std::string method : {"experience-filter", "entire-dataset", "nearest-neighbour", "explicit-training"}) {
-      const fs::path model = o.results / "models" / sample_env /
-                             (method == "explicit-training" ? method + ".json"
-                                                            : method + "-E" + std::to_string(max_effort) + ".json");
+    // Whatever methods the results hold (in table order); each method's
+    // sample is one block here, so a link (e.g. to an episode viewer page)
+    // can be added in this one place.
+    std::vector<std::string> methods;
+    for (const auto& r : rows)
+      if (std::find(methods.begin(), methods.end(), r.at("method")) == methods.end()) methods.push_back(r.at("method"));
+    for (const std::string& method : methods) {
+      fs::path model = o.results / "models" / sample_env / (method + "-E" + std::to_string(max_effort) + ".json");
+      if (!fs::exists(model)) model = o.results / "models" / sample_env / (method + ".json");
       if (!fs::exists(model)) continue;
       const auto frames = o.snapshots(sample_env, o.snapshot_seed, model);
       if (frames.empty()) continue;
@@ -302,7 +338,8 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
       const std::string name = "episode_" + method + ".png";
       write_png(files_dir / name, contact_sheet(images, captions, cs));
       written.push_back(files_dir / name);
-      h += "<h3>" + esc(display(method)) + "</h3><img src=\"" + esc(rel + name) + "\" alt=\"episode snapshots\">\n";
+      h += "<div class=\"sample\"><h3>" + esc(display(method)) + "</h3><img src=\"" + esc(rel + name) +
+           "\" alt=\"episode snapshots\"></div>\n";
     }
   }
   h += "</body></html>\n";

@@ -146,15 +146,22 @@ std::string line_chart_svg(const LineChart& c) {
     << "\" height=\"" << B - T << "\"/></clipPath>\n<g clip-path=\"url(#plot)\" fill=\"none\">\n";
   for (const auto& s : c.series) {
     const std::string col = colour(s.colour);
+    if (s.band && s.y_err.size() == s.x.size() && s.x.size() >= 2) {
+      o << "<polygon fill=\"" << col << "\" fill-opacity=\"0.18\" stroke=\"none\" points=\"";
+      for (std::size_t i = 0; i < s.x.size(); ++i) o << num(f.px(s.x[i])) << ',' << num(f.py(s.y[i] + s.y_err[i])) << ' ';
+      for (std::size_t i = s.x.size(); i-- > 0;) o << num(f.px(s.x[i])) << ',' << num(f.py(s.y[i] - s.y_err[i])) << ' ';
+      o << "\"/>\n";
+    }
     if (s.x.size() >= 2) {
-      o << "<polyline stroke=\"" << col << "\" stroke-width=\"2\" points=\"";
+      o << "<polyline stroke=\"" << col << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"6 4\"" : "")
+        << " points=\"";
       for (std::size_t i = 0; i < s.x.size(); ++i) {
         if (s.step && i > 0) o << num(f.px(s.x[i])) << ',' << num(f.py(s.y[i - 1])) << ' ';
         o << num(f.px(s.x[i])) << ',' << num(f.py(s.y[i])) << ' ';
       }
       o << "\"/>\n";
     }
-    for (std::size_t i = 0; i < s.y_err.size(); ++i) {
+    for (std::size_t i = 0; !s.band && i < s.y_err.size(); ++i) {
       const double x = f.px(s.x[i]), lo = f.py(s.y[i] - s.y_err[i]), hi = f.py(s.y[i] + s.y_err[i]);
       o << "<path stroke=\"" << col << "\" stroke-width=\"1.5\" d=\"M" << num(x) << ',' << num(lo)
         << "V" << num(hi) << "M" << num(x - 5) << ',' << num(lo) << "h10M" << num(x - 5) << ','
@@ -169,7 +176,8 @@ std::string line_chart_svg(const LineChart& c) {
   for (std::size_t k = 0; k < c.series.size(); ++k) {
     const double y = T + 10 + 20.0 * k;
     o << "<line x1=\"" << R + 14 << "\" y1=\"" << y << "\" x2=\"" << R + 38 << "\" y2=\"" << y
-      << "\" stroke=\"" << colour(c.series[k].colour) << "\" stroke-width=\"3\"/>\n"
+      << "\" stroke=\"" << colour(c.series[k].colour) << "\" stroke-width=\"3\""
+      << (c.series[k].dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>\n"
       << "<text x=\"" << R + 44 << "\" y=\"" << y + 4 << "\">" << esc(c.series[k].name) << "</text>\n";
   }
   o << "</svg>\n";

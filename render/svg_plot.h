@@ -18,6 +18,8 @@ struct Series {
   Rgba colour{31, 119, 180, 255};
   bool step = false;          // hold each y until the next x (piecewise constant)
   bool markers = false;       // a dot at every point
+  bool band = false;          // y ± y_err as a translucent band around the line (no error-bar caps)
+  bool dashed = false;        // a dashed line (reference values, e.g. the paper's)
 };
 
 struct LineChart {

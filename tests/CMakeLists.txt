@@ -42,3 +42,10 @@ foreach(dir planner sim agents worlds render experiment debug cli shared)
     doctest_discover_tests(test_${dir} TEST_PREFIX "${dir}: ")
   endif()
 endforeach()
+
+# Browser tests (Python, Debian's /usr/bin/python3 and headless Chromium over
+# tests/browser/cdp.py); 77 = skipped where Chromium is missing.
+add_test(NAME "browser: report loads offline, every image and video loads, not blank"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_test.py $<TARGET_FILE:efsim>)
+set_tests_properties("browser: report loads offline, every image and video loads, not blank"
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

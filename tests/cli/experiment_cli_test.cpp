@@ -59,14 +59,15 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
     CHECK_MESSAGE(std::filesystem::exists(res / ref), ref);
     ++refs;
   }
-  CHECK(refs == 7);  // 3 policy maps + 4 sample episodes (one per method)
+  CHECK(refs == 5);  // the policy-map figure (3 panels) + 4 sample episodes (one per method)
   CHECK(html.find("<svg") != std::string::npos);
   CHECK(html.find("Explicit training") != std::string::npos);
   // efsim report rewrites it from the results folder alone (no --world: no snapshots).
   const auto rep = run_efsim("report --results '" + res.string() + "' --out '" + (dir / "r.html").string() + "'");
   REQUIRE_MESSAGE(rep.status == 0, rep.err);
   CHECK(read_text(dir / "r.html").find("episode_") == std::string::npos);
-  CHECK(std::filesystem::exists(dir.path / "r_files" / "policy_map_0.png"));
+  CHECK(std::filesystem::exists(dir.path / "r_files" / "policy_maps.png"));
+  CHECK(std::filesystem::exists(dir.path / "r_files" / "policy_maps.svg"));
 }
 
 TEST_CASE("report: a folder without results is refused") {
