@@ -324,7 +324,8 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
       fs::path model = o.results / "models" / sample_env / (method + "-E" + std::to_string(max_effort) + ".json");
       if (!fs::exists(model)) model = o.results / "models" / sample_env / (method + ".json");
       if (!fs::exists(model)) continue;
-      const auto frames = o.snapshots(sample_env, o.snapshot_seed, model);
+      const std::string video = "episode_" + method + ".mp4";
+      const auto frames = o.snapshots(sample_env, o.snapshot_seed, model, files_dir / video);
       if (frames.empty()) continue;
       std::vector<Image> images;
       std::vector<std::string> captions;
@@ -339,7 +340,12 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
       write_png(files_dir / name, contact_sheet(images, captions, cs));
       written.push_back(files_dir / name);
       h += "<div class=\"sample\"><h3>" + esc(display(method)) + "</h3><img src=\"" + esc(rel + name) +
-           "\" alt=\"episode snapshots\"></div>\n";
+           "\" alt=\"episode snapshots\">";
+      if (fs::exists(files_dir / video)) {
+        written.push_back(files_dir / video);
+        h += "<br><video controls muted preload=\"metadata\" width=\"640\" src=\"" + esc(rel + video) + "\"></video>";
+      }
+      h += "</div>\n";
     }
   }
   h += "</body></html>\n";

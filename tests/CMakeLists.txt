@@ -48,4 +48,4 @@ endforeach()
 add_test(NAME "browser: report loads offline, every image and video loads, not blank"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_test.py $<TARGET_FILE:efsim>)
 set_tests_properties("browser: report loads offline, every image and video loads, not blank"
-                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

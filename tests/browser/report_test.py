@@ -62,10 +62,49 @@ def png_pixels(path):
     return w, h, bpp, rows
 
 
+TINY = """<experiment>
+  <world file='{world}'/>
+  <training environments='no-low-normal,yes-high-aggressive,no-high-cautious' seeds='0..3'/>
+  <evaluation holdout='no-low-normal' efforts='1,2' trials='2'/>
+  <statistics bootstrap_samples='50'/>
+</experiment>
+"""
+
+
+def check_real_report(efsim, tmp):
+    """A real (tiny) experiment's report: sample-episode sheets and videos per method."""
+    world = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "worlds", "t_intersection.xml")
+    cfg = os.path.join(tmp, "tiny.xml")
+    with open(cfg, "w") as f:
+        f.write(TINY.format(world=os.path.abspath(world)))
+    res = os.path.join(tmp, "res")
+    r = subprocess.run([efsim, "experiment", "--quiet", "--jobs", "2", "--config", cfg, "--out", res],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    with cdp.Browser(width=1400, height=1000) as b:
+        page = b.new_page()
+        page.goto("file://" + os.path.join(res, "report.html"))
+        page.eval("Promise.all([...document.querySelectorAll('video')].map(v => v.readyState >= 1 ? 0 :"
+                  " new Promise(ok => { v.onloadedmetadata = ok; v.onerror = ok; setTimeout(ok, 5000); })))",
+                  await_promise=True)
+        page.settle(0.3)
+        assert not page.errors, page.errors
+        images = page.eval("[...document.images].map(i => [i.src, i.complete && i.naturalWidth > 0])")
+        broken = [src for src, ok in images if not ok]
+        assert len(images) >= 5 and not broken, f"{len(images)} images, broken: {broken}"
+        videos = page.eval("[...document.querySelectorAll('video')].map(v => [v.currentSrc, v.readyState,"
+                           " v.duration, v.error && v.error.code])")
+        bad = [v for v in videos if v[1] < 1 or not v[2] or v[2] <= 0]
+        assert len(videos) >= 4 and not bad, f"videos that did not load: {bad} of {videos}"
+        return len(images), len(videos)
+
+
 def main():
     cdp.skip_without_chromium()
     efsim = sys.argv[1]
     with tempfile.TemporaryDirectory(prefix="efsim-report-browser-") as tmp:
+        n_img, n_vid = check_real_report(efsim, tmp)
+        print(f"ok: the tiny experiment's report: {n_img} images, {n_vid} videos load")
         results = os.path.join(tmp, "results")
         os.makedirs(results)
         with open(os.path.join(results, "table1.csv"), "w") as f:

@@ -21,6 +21,7 @@
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
 #include "render/report.h"
+#include "render/video.h"
 #include "worlds/world_file.h"
 
 namespace efsim::cli {
@@ -40,7 +41,7 @@ std::string default_config() {
 // The report's sample-episode pictures: top-down frames every 2 s with the
 // route and each decision component's badge.
 render::EpisodeSnapshots snapshots_of(std::shared_ptr<const agents::Scenario> scenario) {
-  return [scenario](const std::string& env, std::uint64_t seed, const fs::path& model_file) {
+  return [scenario](const std::string& env, std::uint64_t seed, const fs::path& model_file, const fs::path& video) {
     const auto pomdp = planner::load_model_pomdp(model_file.string());
     const auto policy = planner::solve_qmdp(pomdp);
     render::FrameOptions o;
@@ -49,8 +50,18 @@ render::EpisodeSnapshots snapshots_of(std::shared_ptr<const agents::Scenario> sc
     o.height = 360;
     o.text_size = 12;
     o.overlays = render::parse_overlays("route,dcs");
+    o.header = env + "   seed " + std::to_string(seed) + "   model " + model_file.filename().string();
     experiment::FrameCapture capture({}, 2.0, o);
-    agents::run_episode(*scenario, agents::select_environment(*scenario, env), seed, pomdp, policy, {}, &capture);
+    // The whole episode as a video too (real time, H.264 or MPEG-4 Part 2).
+    std::unique_ptr<render::VideoWriter> writer;
+    if (!video.empty()) {
+      writer = std::make_unique<render::VideoWriter>(video, o.width, o.height);
+      capture.set_video(writer.get());
+    }
+    agents::EpisodeOptions eo;
+    eo.record_rays = true;  // the hidden road points
+    agents::run_episode(*scenario, agents::select_environment(*scenario, env), seed, pomdp, policy, eo, &capture);
+    if (writer) writer->finish();
     std::vector<std::pair<std::string, render::Image>> frames;
     for (std::size_t i = 0; i < capture.frames().size(); ++i)
       frames.emplace_back(capture.captions()[i], capture.frames()[i]);
