@@ -23,7 +23,8 @@ struct Style {
   unsigned char grey;
   std::vector<double> dash;
 };
-const Style kStyles[4] = {{0, {}}, {120, {6, 3}}, {0, {1.5, 2.5}}, {120, {8, 2, 2, 2}}};
+const Style kStyles[kMaxEpisodeCurves] = {{0, {}},           {120, {6, 3}},      {0, {1.5, 2.5}},
+                                          {120, {8, 2, 2, 2}}, {0, {10, 3, 2, 3}}, {170, {}}};
 
 // Value of the trace at time t (the step at or before it).
 double at_time(const std::vector<double>& t, const std::vector<double>& v, double when) {
@@ -60,7 +61,8 @@ std::vector<std::filesystem::path> write_episode_figure(const std::vector<Episod
                                                         const std::filesystem::path& dir, const std::string& name,
                                                         const std::vector<FigureFormat>& formats) {
   if (eps.empty()) throw std::invalid_argument("episode figure: no episodes");
-  if (eps.size() > 4) throw std::invalid_argument("episode figure: at most 4 episodes (line styles)");
+  if (eps.size() > kMaxEpisodeCurves)
+    throw std::invalid_argument("episode figure: at most " + std::to_string(kMaxEpisodeCurves) + " episodes (line styles)");
   double t_max = 0, v_max = 1;
   for (const auto& e : eps) {
     if (e.trace.t.empty()) throw std::invalid_argument("episode figure: episode '" + e.label + "' has no rows");

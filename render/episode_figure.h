@@ -29,8 +29,9 @@ struct EpisodeCurve {
   bool goal_reached = false;
 };
 
+inline constexpr std::size_t kMaxEpisodeCurves = 6;  // line styles
 // Writes DIR/NAME.{formats}. Throws std::invalid_argument for no episodes or
-// more than 4 (the line styles run out).
+// more than kMaxEpisodeCurves (the line styles run out).
 std::vector<std::filesystem::path> write_episode_figure(const std::vector<EpisodeCurve>& episodes,
                                                         const std::filesystem::path& dir, const std::string& name,
                                                         const std::vector<FigureFormat>& formats);

@@ -12,6 +12,7 @@
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
+#include "render/episode_figure.h"
 #include "render/policy_figure.h"
 #include "render/policy_map.h"
 #include "render/svg_plot.h"
@@ -320,12 +321,16 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
     std::vector<std::string> methods;
     for (const auto& r : rows)
       if (std::find(methods.begin(), methods.end(), r.at("method")) == methods.end()) methods.push_back(r.at("method"));
+    std::vector<EpisodeCurve> curves;  // the sample episodes' profiles, one line style per method
     for (const std::string& method : methods) {
       fs::path model = o.results / "models" / sample_env / (method + "-E" + std::to_string(max_effort) + ".json");
       if (!fs::exists(model)) model = o.results / "models" / sample_env / (method + ".json");
       if (!fs::exists(model)) continue;
       const std::string video = "episode_" + method + ".mp4";
-      const auto frames = o.snapshots(sample_env, o.snapshot_seed, model, files_dir / video);
+      const SampleEpisode sample = o.snapshots(sample_env, o.snapshot_seed, model, files_dir / video);
+      const auto& frames = sample.frames;
+      if (!sample.trace.t.empty() && curves.size() < kMaxEpisodeCurves)
+        curves.push_back({display(method), sample.trace, sample.goal_reached});
       if (frames.empty()) continue;
       std::vector<Image> images;
       std::vector<std::string> captions;
@@ -346,6 +351,14 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
         h += "<br><video controls muted preload=\"metadata\" width=\"640\" src=\"" + esc(rel + video) + "\"></video>";
       }
       h += "</div>\n";
+    }
+    if (!curves.empty()) {
+      for (const auto& f : write_episode_figure(curves, files_dir, "sample_profiles", parse_formats("png,svg,pdf")))
+        written.push_back(f);
+      h += "<h3>Speed, position and visibility of the sample episode per method</h3><figure><img src=\"" +
+           esc(rel + "sample_profiles.png") + "\" alt=\"sample episode profiles\" style=\"max-width:900px\">"
+           "<figcaption>also as <a href=\"" + esc(rel + "sample_profiles.svg") + "\">SVG</a> and <a href=\"" +
+           esc(rel + "sample_profiles.pdf") + "\">PDF</a></figcaption></figure>\n";
     }
   }
   h += "</body></html>\n";

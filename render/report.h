@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "render/episode_plots.h"
 #include "render/image.h"
 
 namespace efsim::render {
@@ -16,10 +17,17 @@ namespace efsim::render {
 // Renders snapshot frames of one evaluation episode (holdout env, seed, model
 // file) for the report; supplied by the caller so render/ needs no world
 // loader. Returns (caption, image) pairs; may return none.
-// When `video` is not empty the caller also writes the whole episode there as an MP4.
-using EpisodeSnapshots = std::function<std::vector<std::pair<std::string, Image>>(
-    const std::string& env, std::uint64_t seed, const std::filesystem::path& model_file,
-    const std::filesystem::path& video)>;
+// When `video` is not empty the caller also writes the whole episode there
+// as an MP4. `trace` (optional) gets the episode's profile for the report's
+// speed / position / visibility overlay of the methods.
+struct SampleEpisode {
+  std::vector<std::pair<std::string, Image>> frames;
+  EpisodeTrace trace;
+  bool goal_reached = false;
+};
+using EpisodeSnapshots = std::function<SampleEpisode(const std::string& env, std::uint64_t seed,
+                                                     const std::filesystem::path& model_file,
+                                                     const std::filesystem::path& video)>;
 
 struct ReportOptions {
   std::filesystem::path results;  // the experiment's output folder

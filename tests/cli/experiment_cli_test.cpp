@@ -59,7 +59,7 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
     CHECK_MESSAGE(std::filesystem::exists(res / ref), ref);
     ++refs;
   }
-  CHECK(refs == 9);  // the policy-map figure (3 panels) + 4 sample episodes (one per method), each a sheet and a video
+  CHECK(refs == 10);  // the policy-map figure (3 panels), 4 sample episodes (a sheet and a video each), their profiles
   CHECK(html.find("<svg") != std::string::npos);
   CHECK(html.find("Explicit training") != std::string::npos);
   // efsim report rewrites it from the results folder alone (no --world: no snapshots).

@@ -62,6 +62,6 @@ TEST_CASE("episode figure: two episodes overlaid in SVG, PDF and PNG; bad inputs
   CHECK(dark > 0);
   std::filesystem::remove_all(dir);
   CHECK_THROWS_WITH(write_episode_figure({}, dir, "x", parse_formats("svg")), doctest::Contains("no episodes"));
-  const std::vector<EpisodeCurve> five(5, eps[0]);
-  CHECK_THROWS_WITH(write_episode_figure(five, dir, "x", parse_formats("svg")), doctest::Contains("at most 4"));
+  const std::vector<EpisodeCurve> seven(7, eps[0]);
+  CHECK_THROWS_WITH(write_episode_figure(seven, dir, "x", parse_formats("svg")), doctest::Contains("at most 6"));
 }

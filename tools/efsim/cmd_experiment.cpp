@@ -60,12 +60,21 @@ render::EpisodeSnapshots snapshots_of(std::shared_ptr<const agents::Scenario> sc
     }
     agents::EpisodeOptions eo;
     eo.record_rays = true;  // the hidden road points
-    agents::run_episode(*scenario, agents::select_environment(*scenario, env), seed, pomdp, policy, eo, &capture);
+    const auto result =
+        agents::run_episode(*scenario, agents::select_environment(*scenario, env), seed, pomdp, policy, eo, &capture);
     if (writer) writer->finish();
-    std::vector<std::pair<std::string, render::Image>> frames;
+    render::SampleEpisode sample;
+    sample.goal_reached = result.outcome == agents::Outcome::goal;
+    for (const auto& row : result.trace) {
+      sample.trace.t.push_back(row.t);
+      sample.trace.speed.push_back(row.speed);
+      sample.trace.visibility.push_back(row.visibility);
+      sample.trace.ego_pos.push_back(static_cast<int>(row.ego_pos));
+      sample.trace.action.push_back(static_cast<int>(row.action));
+    }
     for (std::size_t i = 0; i < capture.frames().size(); ++i)
-      frames.emplace_back(capture.captions()[i], capture.frames()[i]);
-    return frames;
+      sample.frames.emplace_back(capture.captions()[i], capture.frames()[i]);
+    return sample;
   };
 }
 

@@ -255,7 +255,7 @@ void add_plot(CLI::App& app) {
     std::string out, format = "png,svg,pdf";
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--episode", a->episodes, "Episode folder holding trace.csv (and episode.json); repeat to overlay (at most 4)")
+  cmd->add_option("--episode", a->episodes, "Episode folder holding trace.csv (and episode.json); repeat to overlay (at most 6)")
       ->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--label", a->labels, "Legend text per --episode, in order (default: the folder names)");
   cmd->add_option("--format", a->format, "Comma-separated subset of png,svg,pdf for profiles.*")->capture_default_str();
