@@ -61,3 +61,24 @@ TEST_CASE("policy-map: the figure is sized per panel, and --label must match the
   CHECK(bad.status == 1);
   CHECK(bad.err == "efsim: --label: 2 labels for 1 panels\n");
 }
+
+TEST_CASE("policy-map: --los and --aggr default to each model's environment, flags override") {
+  TempDir tmp;
+  const std::string world = std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml";
+  REQUIRE(run_efsim("generate --world '" + world + "' --env yes-high-aggressive --seeds 0..2 --out '" +
+                    (tmp.path / "gen").string() + "'").status == 0);
+  const auto model = tmp.path / "m.json";
+  REQUIRE(run_efsim("learn --histories '" + (tmp.path / "gen").string() + "' --env yes-high-aggressive --out '" +
+                    model.string() + "'").status == 0);
+  const auto r = run_efsim("policy-map --prior --model '" + model.string() + "' --resolution 10 --format svg --out '" +
+                           (tmp.path / "pm").string() + "'");
+  REQUIRE_MESSAGE(r.status == 0, r.err);
+  CHECK(r.out.find("prior: los no, rival normal: stop") != std::string::npos);
+  CHECK(r.out.find("m.json: los yes, rival aggressive: stop") != std::string::npos);
+  CHECK(std::filesystem::exists(tmp.path / "pm" / "policy_map_2.csv"));
+  CHECK(!std::filesystem::exists(tmp.path / "pm" / "policy_map.png"));  // --format svg only
+  const auto o = run_efsim("policy-map --model '" + model.string() + "' --los no --resolution 10 --format svg --out '" +
+                           (tmp.path / "pm2").string() + "'");
+  REQUIRE_MESSAGE(o.status == 0, o.err);
+  CHECK(o.out.find("m.json: los no, rival aggressive: stop") != std::string::npos);
+}
