@@ -36,3 +36,7 @@ endif()
 if(NOT TARGET PkgConfig::FFMPEG)
   pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 endif()
+# Vector figures (render/figure.cpp): SVG, PDF and PNG through cairo.
+if(NOT TARGET PkgConfig::CAIRO)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+endif()

@@ -90,3 +90,7 @@ set(EFSIM_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with Debian's modu
 add_test(NAME "browser: viewer" COMMAND ${EFSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_test.py
          $<TARGET_FILE:efsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser_viewer)
 set_tests_properties("browser: viewer" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+add_test(NAME "browser: report loads offline, every image and video loads, not blank"
+         COMMAND ${EFSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_test.py $<TARGET_FILE:efsim>)
+set_tests_properties("browser: report loads offline, every image and video loads, not blank"
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -59,7 +59,7 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
     CHECK_MESSAGE(std::filesystem::exists(res / ref), ref);
     ++refs;
   }
-  CHECK(refs == 7);  // 3 policy maps + 4 sample episodes (one per method)
+  CHECK(refs == 10);  // the policy-map figure (3 panels), 4 sample episodes (a sheet and a video each), their profiles
   // One efsim view page per sample episode, linked from the report.
   int pages = 0;
   for (std::size_t at = html.find("href=\""); at != std::string::npos; at = html.find("href=\"", at + 1)) {
@@ -75,7 +75,8 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
   const auto rep = run_efsim("report --results '" + res.string() + "' --out '" + (dir / "r.html").string() + "'");
   REQUIRE_MESSAGE(rep.status == 0, rep.err);
   CHECK(read_text(dir / "r.html").find("episode_") == std::string::npos);
-  CHECK(std::filesystem::exists(dir.path / "r_files" / "policy_map_0.png"));
+  CHECK(std::filesystem::exists(dir.path / "r_files" / "policy_maps.png"));
+  CHECK(std::filesystem::exists(dir.path / "r_files" / "policy_maps.svg"));
 }
 
 TEST_CASE("report: a folder without results is refused") {
