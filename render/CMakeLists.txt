@@ -5,6 +5,7 @@
 file(GLOB EFSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(efsim_render STATIC ${EFSIM_RENDER_SOURCES})
 efsim_library(efsim_render render)
-target_link_libraries(efsim_render PUBLIC efsim_sim efsim_planner
-                      PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype PkgConfig::FFMPEG PkgConfig::CAIRO
+# cairo is public: render/figure.h draws through a cairo_t* callback.
+target_link_libraries(efsim_render PUBLIC efsim_sim efsim_planner PkgConfig::CAIRO
+                      PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype PkgConfig::FFMPEG
                               nlohmann_json::nlohmann_json)
