@@ -64,8 +64,7 @@ std::vector<sim::Vec2> sight_samples(const Scenario& sc) {
 
 Perception::Perception(const Scenario& scenario, const sim::World& world, const Traffic& traffic,
                        const Ego& ego, int ego_id)
-    : scenario_(&scenario),
-      p_(&scenario.perception),
+    : p_(&scenario.perception),
       traffic_(&traffic),
       ego_id_(ego_id),
       raycaster_(world, [&] {

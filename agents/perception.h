@@ -71,7 +71,6 @@ class Perception {
   const sim::Raycaster& raycaster() const { return raycaster_; }
 
  private:
-  const Scenario* scenario_;
   const PerceptionSettings* p_;
   const Traffic* traffic_;
   int ego_id_;
