@@ -16,7 +16,9 @@ std::string badge_belief_text(const std::vector<planner::FactorMarginal>& margin
   static const std::pair<const char*, const char*> shown[] = {
       {"rival_pos", "rv"}, {"rival_blocking", "blk"}, {"clr_line_of_sight", "los"}};
   std::string out;
-  for (const auto& [factor, label] : shown) {
+  for (const auto& [factor_name, label] : shown) {
+    // A plain copy for the lambda: clang 14 cannot capture structured bindings.
+    const char* factor = factor_name;
     const auto m = std::find_if(marginals.begin(), marginals.end(),
                                 [&](const auto& f) { return f.factor == factor; });
     if (m == marginals.end()) continue;
