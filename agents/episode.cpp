@@ -7,7 +7,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "agents/conflict_metrics.h"
 #include "agents/ego.h"
+#include "agents/exploration.h"
 #include "agents/random.h"
 #include "agents/traffic.h"
 #include "sim/world.h"
@@ -144,23 +146,37 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
   planner::Action prev = planner::Action::stop;
   res.outcome = Outcome::timeout;
   std::vector<planner::DcInput> inputs;
+  // The planner runs every `period` simulation steps (<modia
+  // decision_period_s>); in between the ego holds the planner's action and
+  // nothing is sensed, so beliefs, the history and the learned model all
+  // describe one planner step. period 1 is the paper's every-0.05 s planner.
+  const int period = decision_steps(sc.episode, sc.modia);
+  Explorer explorer(options.exploration, seed, env.name);
+  ConflictMonitor conflicts(route, traffic.routes());
+  Percept percept;
+  planner::ModiaDecision decision;
+  planner::Action wanted = planner::Action::stop;
+  bool released = false;
   int k = 0;
   for (; k < max_steps; ++k) {
     const double t = k * dt;
-    const Percept percept = perception.sense(ego, rng, options.record_rays && observer);
-    const bool released = ego.released();
-    inputs.clear();
-    for (const auto& r : percept.rivals) inputs.push_back({r.id, r.observation});
-    planner::ModiaDecision decision;
-    planner::Action wanted;
-    if (options.policy == EgoPolicy::modia) {
-      decision = modia.step(t, prev, inputs, released);
-      wanted = decision.action;
-    } else {
-      wanted = released ? planner::Action::go : planner::Action::stop;
-      decision.action = wanted;
-      decision.planned = planner::Action::go;
-      decision.reason = released ? planner::DecisionReason::no_dc : planner::DecisionReason::stop_sign_rule;
+    const bool planner_step = k % period == 0;
+    if (planner_step) {
+      percept = perception.sense(ego, rng, options.record_rays && observer);
+      released = ego.released();
+      inputs.clear();
+      for (const auto& r : percept.rivals) inputs.push_back({r.id, r.observation});
+      decision = {};
+      if (options.policy == EgoPolicy::modia) {
+        decision = modia.step(t, prev, inputs, released);
+        wanted = decision.action;
+      } else {
+        wanted = released ? planner::Action::go : planner::Action::stop;
+        decision.action = wanted;
+        decision.planned = planner::Action::go;
+        decision.reason = released ? planner::DecisionReason::no_dc : planner::DecisionReason::stop_sign_rule;
+      }
+      wanted = explorer.choose(wanted, released);
     }
     ego.set_leader(leader_ahead(ego, ego_id, traffic, sc));
     const planner::Action applied = ego.apply(wanted, dt);
@@ -181,11 +197,31 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
         collided = true;
     }
     min_dist = std::min(min_dist, nearest);
+    {
+      std::vector<PathState> rs;
+      rs.reserve(traffic.rivals().size());
+      for (const auto& r : traffic.rivals()) rs.push_back({r.id, r.route, r.s, r.speed, r.box.length, r.box.width});
+      conflicts.observe((k + 1) * dt, {-1, -1, ego.center_s(), ego.speed(), sc.ego.length_m, sc.ego.width_m}, rs);
+    }
 
-    planner::HistoryStep hs;
-    hs.applied = applied;
-    for (const auto& r : percept.rivals) hs.observations.push_back({r.id, r.observation});
-    res.history.steps.push_back(std::move(hs));
+    if (planner_step) {
+      // One history step per planner step; its action is the one applied
+      // right after the observations (the ego holds it for the period).
+      planner::HistoryStep hs;
+      hs.applied = applied;
+      const auto& dcs = modia.components();
+      for (const auto& r : percept.rivals) {
+        planner::RivalObservation ro{r.id, r.observation, -1};
+        if (options.policy == EgoPolicy::modia)
+          if (const auto it = dcs.find(r.id); it != dcs.end()) {
+            const auto& b = it->second.belief;
+            ro.state = static_cast<int>(std::max_element(b.begin(), b.end()) - b.begin());
+          }
+        hs.observations.push_back(ro);
+      }
+      res.history.steps.push_back(std::move(hs));
+      prev = applied;
+    }
 
     TraceRow row;
     row.t = (k + 1) * dt;
@@ -237,11 +273,11 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
       v.decision = &decision;
       v.components = &modia.components();
       v.released = released;
+      v.planner_step = planner_step;
       v.applied = applied;
       v.traffic = &traffic;
       observer->on_step(v);
     }
-    prev = applied;
 
     if (collided) {
       res.metrics.collisions = 1;
@@ -267,6 +303,10 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
   // (practically impossible) zero distance is the worst score, not the best.
   res.metrics.collision_risk = std::isfinite(min_dist) ? 1.0 / std::max(min_dist, 0.01) : 0.0;
   res.metrics.time_taken = ego.released() ? res.metrics.total_time - ego.release_time() : 0.0;
+  const ConflictMetrics cm = conflicts.result();
+  res.metrics.min_ttc = cm.min_ttc;
+  res.metrics.min_pet = cm.min_pet;
+  res.metrics.conflict_rivals = cm.conflict_rivals;
   return res;
 }
 

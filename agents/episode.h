@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/exploration.h"
 #include "agents/perception.h"
 #include "agents/scenario.h"
 #include "agents/traffic.h"
@@ -34,6 +35,11 @@ struct EpisodeMetrics {
   double time_taken = 0;      // s, release at the stop sign -> goal (or -> episode end)
   double total_time = 0;      // s
   int collisions = 0;         // collision events (the episode ends at the first)
+  // Conflict safety (agents/conflict_metrics.h) against rivals whose path
+  // crosses or joins the ego's; capped at ConflictSettings::cap_s (10 s).
+  double min_ttc = 0;         // s, minimum time-to-collision
+  double min_pet = 0;         // s, minimum post-encroachment time
+  int conflict_rivals = 0;    // crossing rivals with a TTC below the cap
 };
 
 // One row of trace.csv.
@@ -58,6 +64,7 @@ struct EpisodeResult {
 struct EpisodeOptions {
   EgoPolicy policy = EgoPolicy::modia;
   bool record_rays = false;  // fill StepView::snapshot.rays (costs a little)
+  Exploration exploration;   // training only: ε-random planner actions (agents/exploration.h)
 };
 
 // Everything an observer may want to see of one step.
@@ -73,6 +80,8 @@ struct StepView {
   const planner::ModiaDecision* decision = nullptr;  // every DC's observation/values/wanted action
   const std::map<int, planner::Modia::Component>* components = nullptr;  // beliefs after the update
   bool released = false;                     // stop-sign rule released before this step
+  bool planner_step = true;                  // MODIA decided at this step (every <modia decision_period_s>);
+                                             // otherwise percept/decision are the last planner step's
   planner::Action applied = planner::Action::stop;  // what the ego actually did this step
   const Traffic* traffic = nullptr;          // rivals after the step (routes, progress, what they react to)
 };

@@ -74,6 +74,9 @@ std::string episode_json(const EpisodeResult& r, const std::string& world, const
   m["time_taken"] = r.metrics.time_taken;
   m["total_time"] = r.metrics.total_time;
   m["collisions"] = r.metrics.collisions;
+  m["min_ttc"] = r.metrics.min_ttc;
+  m["min_pet"] = r.metrics.min_pet;
+  m["conflict_rivals"] = r.metrics.conflict_rivals;
   return j.dump(2) + "\n";
 }
 
@@ -90,14 +93,15 @@ std::string trace_csv(const EpisodeResult& r) {
 }
 
 std::string metrics_csv_header() {
-  return "env,seed,outcome,min_distance,collision_risk,discomfort,time_taken,total_time,collisions\n";
+  return "env,seed,outcome,min_distance,collision_risk,discomfort,time_taken,total_time,collisions,min_ttc,min_pet,conflict_rivals\n";
 }
 
 std::string metrics_csv_row(const EpisodeResult& r) {
   return r.env + "," + std::to_string(r.seed) + "," + outcome_name(r.outcome) + "," +
          num(r.metrics.min_distance) + "," + num(r.metrics.collision_risk) + "," + num(r.metrics.discomfort) +
          "," + num(r.metrics.time_taken, 2) + "," + num(r.metrics.total_time, 2) + "," +
-         std::to_string(r.metrics.collisions) + "\n";
+         std::to_string(r.metrics.collisions) + "," + num(r.metrics.min_ttc, 3) + "," + num(r.metrics.min_pet, 3) +
+         "," + std::to_string(r.metrics.conflict_rivals) + "\n";
 }
 
 std::string metrics_csv(std::span<const EpisodeResult> results) {

@@ -1,6 +1,8 @@
 // Environment selection over a scenario's presets.
 #include "agents/scenario.h"
 
+#include <cmath>
+
 #include <stdexcept>
 
 namespace efsim::agents {
@@ -36,6 +38,16 @@ EnvSelection select_environment(const Scenario& scenario, const std::string& nam
     if (b.name == beh) env.behavior = b, found = true;
   if (!found) throw bad("bad behavior '" + beh + "'");
   return env;
+}
+
+int decision_steps(const EpisodeSettings& episode, const ModiaSettings& modia) {
+  if (modia.decision_period_s == 0) return 1;
+  const double k = modia.decision_period_s / episode.dt_s;
+  const double r = std::round(k);
+  if (!(r >= 1) || std::abs(r * episode.dt_s - modia.decision_period_s) > 1e-9)
+    throw std::invalid_argument("<modia> attribute 'decision_period_s': " + std::to_string(modia.decision_period_s) +
+                                " is not a whole multiple of <episode dt_s> " + std::to_string(episode.dt_s));
+  return static_cast<int>(r);
 }
 
 std::vector<std::string> environment_names(const Scenario& scenario) {

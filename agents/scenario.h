@@ -122,7 +122,18 @@ struct EpisodeSettings {
 struct ModiaSettings {
   double drop_after_unseen_s = 1.0;
   double stop_hold_s = 1.5;
+  // The planner's step: every decision_period_s (a whole multiple of
+  // <episode dt_s>) MODIA senses, updates its beliefs and chooses an action,
+  // the ego holds that action in between, and the history records one step.
+  // 0 means "every simulation step" (dt_s; the paper's 20 Hz). The learned
+  // model then describes the same step the planner uses (issue 9).
+  double decision_period_s = 0;
 };
+
+// Simulation steps per planner step: round(decision_period_s / dt_s), 1 when
+// decision_period_s is 0. Throws std::invalid_argument when the period is not
+// a whole multiple of dt_s (within 1e-9 s).
+int decision_steps(const EpisodeSettings& episode, const ModiaSettings& modia);
 
 struct Scenario {
   std::string name;

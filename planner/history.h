@@ -14,6 +14,11 @@ namespace efsim::planner {
 struct RivalObservation {
   int rival_id = -1;
   int observation = -1;  // StateTuple::index()
+  // The rival's DC's most likely state right after this step's belief update
+  // (argmax of the belief, ties to the lowest index); -1 when not recorded
+  // (old history files, the always-go baseline). Learning can count these
+  // instead of raw observations (CountSource::belief).
+  int state = -1;
 };
 
 struct HistoryStep {

@@ -49,7 +49,10 @@ void write_histories(std::ostream& out, std::span<const EpisodeHistory> historie
         if (ro.observation < 0 || ro.observation >= kNumStates)
           throw std::invalid_argument("history observation " + std::to_string(ro.observation) +
                                       ": out of range 0..191");
+        if (ro.state >= kNumStates)
+          throw std::invalid_argument("history state " + std::to_string(ro.state) + ": out of range 0..191");
         out << ' ' << ro.rival_id << ':' << ro.observation;
+        if (ro.state >= 0) out << ':' << ro.state;  // the DC's most likely state, when recorded
       }
       out << '\n';
     }
@@ -106,10 +109,17 @@ std::vector<EpisodeHistory> read_histories(std::istream& in, const std::string& 
     for (std::size_t i = 1; i < toks.size(); ++i) {
       const auto& tok = toks[i];
       const auto colon = tok.find(':');
+      // RIVAL:OBS, or RIVAL:OBS:STATE with the DC's most likely state (the message keeps
+      // the basic form, which old files use).
+      const auto colon2 = colon == std::string::npos ? std::string::npos : tok.find(':', colon + 1);
       RivalObservation ro;
       if (colon == std::string::npos || !parse_number(tok.substr(0, colon), ro.rival_id) ||
-          !parse_number(tok.substr(colon + 1), ro.observation) || ro.rival_id < 0)
-        fail("bad rival observation '" + tok + "': want RIVAL:OBS");
+          !parse_number(tok.substr(colon + 1, colon2 == std::string::npos ? std::string::npos : colon2 - colon - 1),
+                        ro.observation) ||
+          ro.rival_id < 0 || (colon2 != std::string::npos && !parse_number(tok.substr(colon2 + 1), ro.state)))
+        fail("bad rival observation '" + tok + "': want RIVAL:OBS or RIVAL:OBS:STATE");
+      if (colon2 != std::string::npos && (ro.state < 0 || ro.state >= kNumStates))
+        fail("state " + std::to_string(ro.state) + " out of range 0..191 in '" + tok + "'");
       if (ro.observation < 0 || ro.observation >= kNumStates)
         fail("observation " + std::to_string(ro.observation) + " out of range 0..191 in '" + tok + "'");
       step.observations.push_back(ro);

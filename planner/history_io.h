@@ -3,10 +3,11 @@
 // Format (one file holds any number of episodes; '\n' line ends):
 //   efsim-histories 1                      first line: magic + format version
 //   episode ENV SEED STEPS                 one header per episode, e.g. "episode no-low-normal 17 3"
-//   ACTION [RIVAL:OBS ...]                 exactly STEPS step lines follow the header
+//   ACTION [RIVAL:OBS[:STATE] ...]         exactly STEPS step lines follow the header
 // ACTION is stop|edge|go (the action applied AFTER this step's observations,
 // a_t), RIVAL a non-negative rival id, OBS the observation index 0..191
-// (StateTuple::index()). A step where no rival was perceived is just the
+// (StateTuple::index()), STATE (optional) the rival's DC's most likely state
+// after the step's belief update, 0..191. A step where no rival was perceived is just the
 // action. Blank lines and lines starting with '#' are ignored (comments).
 // Example:
 //   efsim-histories 1

@@ -46,31 +46,49 @@ void TransitionCounts::merge(const TransitionCounts& other) {
   for (const auto& [k, v] : other.m_) m_[k] += v;
 }
 
-std::size_t add_history(TransitionCounts& counts, const EpisodeHistory& history) {
+const char* count_source_name(CountSource c) { return c == CountSource::belief ? "belief" : "observation"; }
+
+CountSource parse_count_source(const std::string& name) {
+  if (name == "observation") return CountSource::observation;
+  if (name == "belief") return CountSource::belief;
+  throw std::invalid_argument("count source '" + name + "': want observation or belief");
+}
+
+std::size_t add_history(TransitionCounts& counts, const EpisodeHistory& history, CountSource source) {
+  const bool belief = source == CountSource::belief;
+  const auto value = [&](const RivalObservation& ro, std::size_t t) {
+    if (!belief) return ro.observation;
+    if (ro.state < 0)
+      throw std::invalid_argument("history " + history.env + " seed " + std::to_string(history.seed) + " step " +
+                                  std::to_string(t) + " rival " + std::to_string(ro.rival_id) +
+                                  ": no belief state recorded (count observations instead)");
+    return ro.state;
+  };
   std::size_t added = 0;
   for (std::size_t t = 0; t + 1 < history.steps.size(); ++t) {
     const auto& now = history.steps[t];
     const auto& next = history.steps[t + 1];
     // Rival ids are few per step: a small map of step t+1's observations.
     std::unordered_map<int, int> next_obs;
-    for (const auto& ro : next.observations) next_obs[ro.rival_id] = ro.observation;
+    for (const auto& ro : next.observations) next_obs[ro.rival_id] = value(ro, t + 1);
     const int a = static_cast<int>(now.applied);
     for (const auto& ro : now.observations) {
       const auto it = next_obs.find(ro.rival_id);
       if (it == next_obs.end()) continue;  // unseen at t+1: no pair across the gap
-      counts.add(ro.observation, a, it->second);
+      counts.add(value(ro, t), a, it->second);
       ++added;
     }
   }
   return added;
 }
 
-CountSummary count_histories(TransitionCounts& counts, const std::vector<EpisodeHistory>& histories) {
+CountSummary count_histories(TransitionCounts& counts, const std::vector<EpisodeHistory>& histories,
+                             CountSource source) {
   CountSummary s;
   for (const auto& h : histories) {
     ++s.episodes;
     s.steps += h.steps.size();
-    s.transitions += add_history(counts, h);
+    s.transitions += add_history(counts, h, source);
   }
   return s;
 }

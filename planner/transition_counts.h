@@ -12,6 +12,7 @@
 #include <compare>
 #include <cstddef>
 #include <map>
+#include <string>
 
 #include "planner/history.h"
 
@@ -41,12 +42,26 @@ class TransitionCounts {
   std::map<TransitionKey, double> m_;
 };
 
+// What a history step counts as the rival's state (issue 9).
+//  observation: the raw observation tuple (SPEC §3 as written; argmax_s Z(o|s) = o).
+//  belief: the DC's most likely state after that step's belief update
+//          (RivalObservation::state), which is what the planner can know: a
+//          noisy aggressiveness reading that the belief does not follow is
+//          not counted as a change of aggressiveness.
+enum class CountSource { observation, belief };
+const char* count_source_name(CountSource c);       // "observation" | "belief"
+CountSource parse_count_source(const std::string& name);  // throws std::invalid_argument
+
 struct CountSummary {
   std::size_t episodes = 0, steps = 0, transitions = 0;
 };
 
-// Adds one episode's transitions; returns how many were added.
-std::size_t add_history(TransitionCounts& counts, const EpisodeHistory& history);
-CountSummary count_histories(TransitionCounts& counts, const std::vector<EpisodeHistory>& histories);
+// Adds one episode's transitions; returns how many were added. With
+// CountSource::belief, a record without a belief state (state < 0) throws
+// std::invalid_argument "history ENV seed S step T rival R: no belief state ...".
+std::size_t add_history(TransitionCounts& counts, const EpisodeHistory& history,
+                        CountSource source = CountSource::observation);
+CountSummary count_histories(TransitionCounts& counts, const std::vector<EpisodeHistory>& histories,
+                             CountSource source = CountSource::observation);
 
 }  // namespace efsim::planner

@@ -212,6 +212,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
   root.finish(false);
   sc.visibilities.clear();
   bool have_junction = false, have_stop = false;
+  int modia_line = root.xml()->GetLineNum();  // where a bad decision period is reported
   for (const auto* c : root.children({"lanes", "junction", "stop_line", "routes", "occluders", "environments",
                                       "traffic", "perception", "ego", "episode", "modia"})) {
     Elem e(c, file);
@@ -352,6 +353,8 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
     } else if (n == "modia") {
       sc.modia.drop_after_unseen_s = e.nonneg("drop_after_unseen_s", sc.modia.drop_after_unseen_s);
       sc.modia.stop_hold_s = e.nonneg("stop_hold_s", sc.modia.stop_hold_s);
+      sc.modia.decision_period_s = e.nonneg("decision_period_s", sc.modia.decision_period_s);
+      modia_line = c->GetLineNum();
       e.finish();
     }
   }
@@ -366,6 +369,12 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
   bool ego_ok = false;
   for (const auto& r : sc.ego_routes) ego_ok = ego_ok || r.id == sc.ego.route;
   if (!ego_ok) throw std::runtime_error(top + "<ego> attribute 'route': no ego route '" + sc.ego.route + "'");
+  // Checked after the loop: <episode dt_s> may come after <modia>.
+  try {
+    agents::decision_steps(sc.episode, sc.modia);
+  } catch (const std::invalid_argument& ex) {
+    throw std::runtime_error(file + ":" + std::to_string(modia_line) + ": " + ex.what());
+  }
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ namespace {
 // Deterministic in (env, seed, model): the model enters through its QMDP
 // values, so different methods give different metrics.
 EpisodeRun fake_episode(const std::string& env, std::uint64_t seed, const planner::Pomdp&,
-                        const planner::QmdpPolicy& policy) {
+                        const planner::QmdpPolicy& policy, double) {
   std::mt19937_64 rng(seed * 1000003u + std::hash<std::string>{}(env) % 1000);
   EpisodeRun r;
   r.history.env = env;

@@ -67,8 +67,8 @@ TEST_CASE("learning: malformed history files name the file and line") {
   CHECK(read_error("") == "h.hist:1: empty file: want first line 'efsim-histories 1'");
   CHECK(read_error(head + "stop 1:5\nfly 1:6\n") == "h.hist:4: bad action 'fly': want stop|edge|go");
   CHECK(read_error(head + "stop 1:192\ngo\n") == "h.hist:3: observation 192 out of range 0..191 in '1:192'");
-  CHECK(read_error(head + "stop 1-5\ngo\n") == "h.hist:3: bad rival observation '1-5': want RIVAL:OBS");
-  CHECK(read_error(head + "stop -1:5\ngo\n") == "h.hist:3: bad rival observation '-1:5': want RIVAL:OBS");
+  CHECK(read_error(head + "stop 1-5\ngo\n") == "h.hist:3: bad rival observation '1-5': want RIVAL:OBS or RIVAL:OBS:STATE");
+  CHECK(read_error(head + "stop -1:5\ngo\n") == "h.hist:3: bad rival observation '-1:5': want RIVAL:OBS or RIVAL:OBS:STATE");
   CHECK(read_error("efsim-histories 1\nepisode no-low-normal 1 x\n") == "h.hist:2: bad step count 'x'");
   CHECK(read_error("efsim-histories 1\nepisode no-low-normal\n") == "h.hist:2: want 'episode ENV SEED STEPS'");
   CHECK(read_error(head + "stop 1:5\n") == "h.hist:4: truncated: the episode at line 2 lacks 1 step line(s)");

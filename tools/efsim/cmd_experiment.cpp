@@ -79,8 +79,17 @@ void run(const Opts& o) {
   if (o.per_axis) config.per_axis_fit = true;
 
   const std::string world_text = read_file(config.world_file);
-  auto scenario = std::make_shared<const agents::Scenario>(
-      worlds::parse_world(world_text, config.world_file.string()));
+  agents::Scenario parsed = worlds::parse_world(world_text, config.world_file.string());
+  if (config.decision_period_s >= 0) {
+    // <world decision_period_s> of the config replaces the world's <modia> value.
+    parsed.modia.decision_period_s = config.decision_period_s;
+    try {
+      agents::decision_steps(parsed.episode, parsed.modia);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(config_path + ": <world> " + e.what());
+    }
+  }
+  auto scenario = std::make_shared<const agents::Scenario>(std::move(parsed));
 
   RunOptions ro;
   ro.out = o.out;
@@ -117,6 +126,19 @@ void run(const Opts& o) {
   run["trials"] = config.trials;
   run["kernel"] = config.kernel == KernelChoice::fitted ? "fitted" : "fixed";
   run["jobs"] = o.jobs;
+  run["decision_period_s"] = scenario->modia.decision_period_s;
+  run["count"] = planner::count_source_name(config.count);
+  run["exploration"] = config.exploration;
+  {
+    // What the learner counted: the action mix and the blocking mix of the training data.
+    const auto& m = result.training_mix;
+    const double n = m.transitions > 0 ? m.transitions : 1;
+    nlohmann::ordered_json mix;
+    mix["transitions"] = m.transitions;
+    mix["action_share"] = {{"stop", m.per_action[0] / n}, {"edge", m.per_action[1] / n}, {"go", m.per_action[2] / n}};
+    mix["blocking_yes_share"] = m.blocking_yes / n;
+    run["training_data"] = mix;
+  }
   run["wall_seconds"] = wall;
   for (const auto& t : result.timings)
     run["stages"].push_back({{"stage", t.stage},

@@ -170,13 +170,21 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
                                "> given twice");
     seen.insert(name);
     if (name == "world") {
-      Element el(e, file, {"file"});
+      Element el(e, file, {"file", "decision_period_s"});
       const std::string w = el.text("file", "");
       if (w.empty()) el.fail("attribute 'file' is required");
+      if (el.raw("decision_period_s")) {
+        c.decision_period_s = el.number("decision_period_s", 0, 0, 60);
+      }
       c.world_file = path.parent_path() / w;
       have_world = true;
     } else if (name == "training") {
-      Element el(e, file, {"environments", "seeds", "prior_count"});
+      Element el(e, file, {"environments", "seeds", "prior_count", "count", "exploration"});
+      const std::string count = el.text("count", planner::count_source_name(c.count));
+      if (count != "observation" && count != "belief")
+        el.fail("attribute 'count': '" + count + "': want observation or belief");
+      c.count = planner::parse_count_source(count);
+      c.exploration = el.number("exploration", c.exploration, 0, 1);
       c.training_envs = el.envs("environments", c.training_envs);
       c.training_seeds = el.seeds("seeds", c.training_seeds);
       c.prior_count = el.number("prior_count", c.prior_count, 0, 1e12);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/environment.h"
+#include "planner/transition_counts.h"
 
 namespace efsim::experiment {
 
@@ -16,9 +17,18 @@ enum class KernelChoice { fixed, fitted };  // ℓ from the config, or fitted by
 
 struct ExperimentConfig {
   std::filesystem::path world_file;              // resolved relative to the config file
+  // <world decision_period_s>: replaces the world file's <modia
+  // decision_period_s> for every episode of the run; < 0 keeps the world's.
+  double decision_period_s = -1;
   std::vector<planner::Environment> training_envs;  // default all 18
   std::vector<std::uint64_t> training_seeds;     // default 0..100
   double prior_count = 2000;
+  // <training count>: what a history step counts as the rival's state
+  // (the paper's public code and SPEC §3: the raw observation).
+  planner::CountSource count = planner::CountSource::observation;
+  // <training exploration>: ε of the training episodes' seeded exploration
+  // (agents/exploration.h); 0 = none (the paper).
+  double exploration = 0;
   std::vector<planner::Environment> holdouts;    // default {no-low-normal}
   std::vector<int> efforts{3, 6, 9, 12, 15};
   int trials = 15;

@@ -120,7 +120,10 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
   const int jobs = thread_count(options);
   // The build is part of the key: a rebuilt efsim may simulate differently.
   const std::string version = std::string(EFSIM_VERSION) + " " + options.build_id;
-  const std::string world_key = content_hash(world_text);
+  // The world's bytes plus what the config changes about the episodes.
+  const std::string world_key =
+      content_hash(world_text + "\ndecision_period_s=" + format_double(config.decision_period_s));
+  const std::string explore_key = "\nexploration=" + format_double(config.exploration);
   const fs::path cache = options.out / "cache";
   for (const char* sub : {"training", "evaluation"}) {
     fs::create_directories(cache / sub);
@@ -151,7 +154,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     for (const auto& env : config.training_envs) {
       const std::string name = planner::environment_name(env);
       const std::string key = content_hash(version + "\ntraining\n" + world_key + "\n" + name + "\n" +
-                                           seeds_text(config.training_seeds));
+                                           seeds_text(config.training_seeds) + explore_key);
       todo.emplace_back(env, key);
     }
     std::size_t to_run = 0;
@@ -171,7 +174,9 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         const auto& seeds = config.training_seeds;
         std::vector<EpisodeRun> runs(seeds.size());
         parallel_for(seeds.size(), jobs, progress,
-                     [&](std::size_t i) { runs[i] = episode(name, seeds[i], prior.pomdp, prior.policy); });
+                     [&](std::size_t i) {
+                       runs[i] = episode(name, seeds[i], prior.pomdp, prior.policy, config.exploration);
+                     });
         std::vector<TrialMetrics> m;
         for (auto& r : runs) {
           m.push_back(r.metrics);
@@ -183,7 +188,13 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         timing.episodes_run += seeds.size();
       }
       planner::TransitionCounts counts;
-      planner::count_histories(counts, histories);
+      planner::count_histories(counts, histories, config.count);
+      for (const auto& [k, v] : counts.entries()) {
+        result.training_mix.transitions += v;
+        result.training_mix.per_action[k.a] += v;
+        if (planner::StateTuple::from_index(k.s).blocking)
+          result.training_mix.blocking_yes += v;
+      }
       learned.emplace(name, ModelFile::learned(name, counts, config.prior_count, prior_params));
     }
     progress.finish();
@@ -263,6 +274,8 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         throw std::invalid_argument("explicit training at " + hname +
                                     " needs it among the training environments");
       cells.push_back({kExplicitTraining, 0, own->second});
+      // The prior with no data: its posterior mean is the prior T exactly.
+      cells.push_back({kPrior, 0, ModelFile::learned(hname, planner::TransitionCounts{}, config.prior_count, prior_params)});
       fs::create_directories(options.out / "models" / hname);
       fs::create_directories(cache / "evaluation" / hname);
       remove_stale_temporaries(options.out / "models" / hname);
@@ -296,7 +309,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         const Solved model = solve(planner::to_pomdp(j.cell.model));
         metrics.resize(trial_seeds.size());
         parallel_for(trial_seeds.size(), jobs, progress, [&](std::size_t i) {
-          metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy).metrics;
+          metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy, 0.0).metrics;
         });
         write_file_atomic(p, metrics_file_text(trial_seeds, metrics));
         timing.episodes_run += metrics.size();

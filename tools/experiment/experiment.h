@@ -43,8 +43,18 @@ struct TrialRow {
   double collision_risk_norm = 0, discomfort_norm = 0, time_taken_norm = 0;
 };
 
+// What the learner counted over all training environments (run.json):
+// transitions per action a (stop, edge, go) and how many start in a state
+// with rival_blocking = yes.
+struct TrainingMix {
+  double transitions = 0;
+  double per_action[3] = {0, 0, 0};
+  double blocking_yes = 0;
+};
+
 struct ExperimentResult {
   std::vector<TrialRow> trials;
+  TrainingMix training_mix;
   std::vector<StageTiming> timings;
   std::vector<std::filesystem::path> files;  // every result file written
 };
@@ -55,6 +65,7 @@ inline constexpr const char* kExperienceFilterFitted = "experience-filter-fitted
 inline constexpr const char* kEntireDataset = "entire-dataset";
 inline constexpr const char* kNearestNeighbour = "nearest-neighbour";
 inline constexpr const char* kExplicitTraining = "explicit-training";
+inline constexpr const char* kPrior = "prior";  // the prior model, no learning (issue 9)
 
 // `world_text` is the world file's content (part of every cache key).
 // Throws Interrupted (interrupt.h) when SIGINT/SIGTERM arrives.

@@ -35,7 +35,7 @@ std::string pm(const MeanStd& m) { return fmt(m.mean) + " ± " + fmt(m.std); }
 // Method order of the paper's table, then ours.
 int method_rank(const std::string& m) {
   static const std::vector<std::string> order{kExperienceFilter, kExperienceFilterFitted, kEntireDataset,
-                                              kNearestNeighbour, kExplicitTraining};
+                                              kNearestNeighbour, kExplicitTraining, kPrior};
   const auto it = std::find(order.begin(), order.end(), m);
   return static_cast<int>(it - order.begin());
 }
@@ -46,6 +46,7 @@ std::string display(const std::string& m) {
   if (m == kEntireDataset) return "Entire dataset";
   if (m == kNearestNeighbour) return "Nearest neighbour";
   if (m == kExplicitTraining) return "Explicit training";
+  if (m == kPrior) return "Prior (no learning)";
   return m;
 }
 

@@ -21,6 +21,8 @@ struct TrialMetrics {
   double time_taken = 0;     // s, from the end of the stop at the sign to the end of the crossing
   double total_time = 0;     // s
   int collisions = 0;
+  double min_ttc = 0;        // s, minimum time-to-collision with a crossing rival (capped, agents/conflict_metrics.h)
+  double min_pet = 0;        // s, minimum post-encroachment time (capped)
 };
 
 struct EpisodeRun {
@@ -29,10 +31,11 @@ struct EpisodeRun {
 };
 
 // Runs one episode of `env` with `seed`, the ego on MODIA with (model,
-// policy). Must be safe to call from several threads at once, and a pure
+// policy), exploring with probability `exploration` (training; 0 in
+// evaluation, agents/exploration.h). Must be safe to call from several threads at once, and a pure
 // function of its arguments.
 using EpisodeFn = std::function<EpisodeRun(const std::string& env, std::uint64_t seed,
                                            const planner::Pomdp& model,
-                                           const planner::QmdpPolicy& policy)>;
+                                           const planner::QmdpPolicy& policy, double exploration)>;
 
 }  // namespace efsim::experiment

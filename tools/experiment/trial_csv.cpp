@@ -9,7 +9,7 @@
 namespace efsim::experiment {
 
 std::string metrics_csv_columns() {
-  return "outcome,collisions,min_distance,collision_risk,discomfort,time_taken,total_time";
+  return "outcome,collisions,min_distance,collision_risk,discomfort,time_taken,total_time,min_ttc,min_pet";
 }
 
 std::string format_double(double x) {
@@ -22,7 +22,8 @@ std::string format_double(double x) {
 std::string metrics_csv_fields(const TrialMetrics& m) {
   return m.outcome + "," + std::to_string(m.collisions) + "," + format_double(m.min_distance) + "," +
          format_double(m.collision_risk) + "," + format_double(m.discomfort) + "," +
-         format_double(m.time_taken) + "," + format_double(m.total_time);
+         format_double(m.time_taken) + "," + format_double(m.total_time) + "," + format_double(m.min_ttc) + "," +
+         format_double(m.min_pet);
 }
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -39,7 +40,7 @@ TrialMetrics parse_metrics_fields(const std::vector<std::string>& f, std::size_t
   const auto fail = [&](const std::string& msg) {
     return std::runtime_error(source + ":" + std::to_string(line) + ": " + msg);
   };
-  if (f.size() < first + 7) throw fail("expected " + std::to_string(first + 7) + " fields");
+  if (f.size() < first + 9) throw fail("expected " + std::to_string(first + 9) + " fields");
   const auto num = [&](std::size_t i) {
     char* end = nullptr;
     const double x = std::strtod(f[first + i].c_str(), &end);
@@ -54,6 +55,8 @@ TrialMetrics parse_metrics_fields(const std::vector<std::string>& f, std::size_t
   m.discomfort = num(4);
   m.time_taken = num(5);
   m.total_time = num(6);
+  m.min_ttc = num(7);
+  m.min_pet = num(8);
   return m;
 }
 
