@@ -1,12 +1,27 @@
 <?xml version="1.0"?>
-<!-- The paper's experiment (Yildiz et al. 2023, Table I; SPEC §6) as an efsim
-     experiment config. Every attribute below is optional: the value written
-     here is its default. Read by `efsim experiment` (see README "Experiment").
+<!-- efsim's default experiment: the paper's protocol (Yildiz et al. 2023,
+     Table I; SPEC §6) with one time scale for the prior, the counts and the
+     planner (issue 9). worlds/table1-paper.xml is the paper's exact preset;
+     the attributes marked [not the paper] are the only differences. Read by
+     `efsim experiment` (README "The experiment"). An attribute left out takes
+     the paper's value.
 
      <world file>            the world file, relative to this file
+            decision_period_s [not the paper: 0.5; paper 0 = every 0.05 s step]
+                             the planner's step: MODIA senses, updates beliefs and acts, and the
+                             learner counts, every decision_period_s (a whole multiple of the
+                             world's dt_s); replaces the world's <modia decision_period_s>.
+                             0.5 s makes the counted rates match the prior's (README: rival stays
+                             0.83 per step counted vs 0.80 prior; at 0.05 s it is 0.97)
      <training>              environments: "all" or a comma list of VIS-DENSITY-BEHAVIOR
                              seeds: A..B or A,B,C (101 scenarios per environment)
                              prior_count: Dirichlet prior strength (α = T_prior · prior_count)
+                             count [not the paper: belief; paper observation]: what a history
+                             step counts as the rival's state, the raw observation or the DC
+                             belief's most likely state (aggressiveness noise is not dynamics)
+                             exploration [not the paper: 0.1; paper 0]: in training episodes, the
+                             probability that a released planner step takes a uniformly random
+                             action instead of MODIA's (so edge rows get data)
      <evaluation>            holdout: the unseen environment x* ("all" = every one in turn)
                              efforts: training efforts E (the E environments farthest from x*)
                              trials: trials per (method, effort) cell; seeds first_seed..first_seed+trials-1
@@ -16,8 +31,8 @@
                              or mean (the public code: the average of the normalized T's)
      <statistics>            bootstrap of paired differences over the shared seeds -->
 <experiment name="table1">
-  <world file="t_intersection.xml"/>
-  <training environments="all" seeds="0..100" prior_count="2000"/>
+  <world file="t_intersection.xml" decision_period_s="0.5"/>
+  <training environments="all" seeds="0..100" prior_count="2000" count="belief" exploration="0.1"/>
   <evaluation holdout="no-low-normal" efforts="3,6,9,12,15" trials="15" first_seed="0"/>
   <experience_filter kernel="gaussian" sigma="1" lengthscale="1" per_axis="false"/>
   <entire_dataset variant="pooled"/>
