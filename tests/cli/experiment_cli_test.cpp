@@ -35,14 +35,15 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
   const auto res = dir.path / "res";
   CHECK(first_line(read_text(res / "trials.csv")) ==
         "holdout,method,effort,seed,outcome,collisions,min_distance,collision_risk,discomfort,time_taken,"
-        "total_time,collision_risk_norm,discomfort_norm,time_taken_norm");
-  // (EF, entire, NN) × 2 efforts + explicit = 7 cells × 3 trials, plus the header.
+        "total_time,min_ttc,min_pet,collision_risk_norm,discomfort_norm,time_taken_norm");
+  // (EF, entire, NN) × 2 efforts + explicit + prior = 8 cells × 3 trials, plus the header.
   const auto trials = read_text(res / "trials.csv");
-  CHECK(std::count(trials.begin(), trials.end(), '\n') == 22);
+  CHECK(std::count(trials.begin(), trials.end(), '\n') == 25);
+  CHECK(trials.find(",prior,0,") != std::string::npos);
   CHECK(first_line(read_text(res / "table1.csv")).rfind("holdout,method,effort,n,collision_risk_mean,collision_risk_std,", 0) == 0);
   CHECK(read_text(res / "table1.md").find("| Explicit training | − |") != std::string::npos);
   const auto summary = nlohmann::json::parse(read_text(res / "summary.json"));
-  CHECK(summary["claims"].size() == 3);
+  CHECK(summary["claims"].size() == 6);  // the paper's 3, explicit-vs-prior, ef-vs-prior, ef-distance-to-explicit
   const auto run = nlohmann::json::parse(read_text(res / "run.json"));
   CHECK(run["stages"].size() == 4);
   CHECK(run["stages"][0]["episodes_run"] == 18);

@@ -71,11 +71,11 @@ TEST_CASE("the pipeline writes every output and a rerun reuses the cache byte fo
   o.out = dir.path;
   o.jobs = 2;
   const auto first = run_experiment(tiny_config(), fake_episode, "world", o);
-  // 4 training envs × 4 seeds, then (EF, entire, NN) × 3 efforts + explicit = 10 cells × 5 trials.
+  // 4 training envs × 4 seeds, then (EF, entire, NN) × 3 efforts + explicit + prior = 11 cells × 5 trials.
   REQUIRE(first.timings.size() == 4);
   CHECK(first.timings[0].episodes_run == 16);
-  CHECK(first.timings[2].episodes_run == 50);
-  CHECK(first.trials.size() == 50);
+  CHECK(first.timings[2].episodes_run == 55);
+  CHECK(first.trials.size() == 55);
   for (const char* f : {"trials.csv", "table1.csv", "table1.md", "summary.json", "config.xml",
                         "models/learned/no-low-normal.json", "models/no-low-normal/experience-filter-E2.json",
                         "models/no-low-normal/explicit-training.json"})
@@ -83,13 +83,21 @@ TEST_CASE("the pipeline writes every output and a rerun reuses the cache byte fo
   const std::string trials = read_file(dir / "trials.csv");
   CHECK(first_line(trials) ==
         "holdout,method,effort,seed,outcome,collisions,min_distance,collision_risk,discomfort,time_taken,"
-        "total_time,collision_risk_norm,discomfort_norm,time_taken_norm");
+        "total_time,min_ttc,min_pet,collision_risk_norm,discomfort_norm,time_taken_norm");
   CHECK(first_line(read_file(dir / "table1.csv")).rfind("holdout,method,effort,n,collision_risk_mean,", 0) == 0);
   // Normalization: time_taken is 5 + seed, the largest is 9 (seed 4).
   CHECK(trials.find("no-low-normal,explicit-training,0,4,collision,1,3,0.33333333333333331,") != std::string::npos);
   const auto summary = nlohmann::json::parse(read_file(dir / "summary.json"));
-  CHECK(summary["claims"].size() == 3);
+  CHECK(summary["claims"].size() == 6);  // the paper's 3, explicit-vs-prior, ef-vs-prior, ef-distance-to-explicit
   CHECK(summary["claims"][0]["id"] == "ef-beats-entire");
+  CHECK(summary["claims"][3]["id"] == "explicit-vs-prior");
+  CHECK(summary["claims"][5]["id"] == "ef-distance-to-explicit");
+  // The prior method is the prior model: it agrees with itself on every state.
+  const std::string agreement = read_file(dir / "agreement.csv");
+  CHECK(first_line(agreement) == "holdout,method,effort,agree_explicit,agree_prior");
+  CHECK(agreement.find("\nno-low-normal,prior,0,") != std::string::npos);
+  CHECK(agreement.find("\nno-low-normal,explicit-training,0,1,") != std::string::npos);
+  CHECK(trials.find(",prior,0,") != std::string::npos);
   // time_taken depends only on the seed: every paired difference is 0, so undecided.
   CHECK(summary["claims"][0]["metrics"]["time_taken"]["verdict"] == "no data");  // efforts < 6 here
 
@@ -154,8 +162,8 @@ TEST_CASE("every training environment held out in turn, pooled in an 'all' secti
   RunOptions o;
   o.out = dir.path;
   const auto r = run_experiment(c, fake_episode, "world", o);
-  // 4 holdouts × ((EF, EF fitted, entire, NN) × 2 efforts + explicit) × 5 trials.
-  CHECK(r.trials.size() == 4 * 9 * 5);
+  // 4 holdouts × ((EF, EF fitted, entire, NN) × 2 efforts + explicit + prior) × 5 trials.
+  CHECK(r.trials.size() == 4 * 10 * 5);
   const std::string md = read_file(dir / "table1.md");
   CHECK(md.find("## Held-out environment: all (pooled over every holdout)") != std::string::npos);
   CHECK(md.find("## Held-out environment: yes-low-normal") != std::string::npos);

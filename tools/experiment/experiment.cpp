@@ -106,6 +106,18 @@ std::vector<TrialMetrics> read_metrics_file(const fs::path& path, const std::vec
   return out;
 }
 
+// The greedy action at each point-mass belief (one per state).
+std::vector<int> greedy_actions(const planner::QmdpPolicy& policy) {
+  std::vector<int> out(planner::kNumStates);
+  std::vector<double> b(planner::kNumStates, 0.0);
+  for (int s = 0; s < planner::kNumStates; ++s) {
+    b[static_cast<std::size_t>(s)] = 1;
+    out[static_cast<std::size_t>(s)] = policy.action(b);
+    b[static_cast<std::size_t>(s)] = 0;
+  }
+  return out;
+}
+
 struct Cell {
   std::string method;
   int effort = 0;
@@ -299,14 +311,19 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     for (const auto& j : jobs_list)
       if (!fs::exists(cache / "evaluation" / j.holdout / (j.key + ".csv"))) to_run += trial_seeds.size();
     Progress progress(options.log, options.terminal, "evaluation", to_run, "episodes");
+    // Greedy QMDP action per state (point-mass belief) of every cell's model,
+    // for the action agreement of each method with Explicit and the prior.
+    std::map<std::pair<std::string, std::string>, std::vector<int>> greedy;  // (holdout, cell) -> actions
     for (const auto& j : jobs_list) {
       const fs::path p = cache / "evaluation" / j.holdout / (j.key + ".csv");
       std::vector<TrialMetrics> metrics;
       if (fs::exists(p)) {
         metrics = read_metrics_file(p, trial_seeds);
         timing.episodes_cached += metrics.size();
+        greedy[{j.holdout, j.key}] = greedy_actions(solve(planner::to_pomdp(j.cell.model)).policy);
       } else {
         const Solved model = solve(planner::to_pomdp(j.cell.model));
+        greedy[{j.holdout, j.key}] = greedy_actions(model.policy);
         metrics.resize(trial_seeds.size());
         parallel_for(trial_seeds.size(), jobs, progress, [&](std::size_t i) {
           metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy, 0.0).metrics;
@@ -318,6 +335,32 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         result.trials.push_back({j.holdout, j.cell.method, j.cell.effort, trial_seeds[i], metrics[i], 0, 0, 0});
     }
     progress.finish();
+    // agreement.csv: the share of the 192 states (point-mass beliefs) on which
+    // a cell's greedy QMDP action equals Explicit training's and the prior's.
+    std::string agree = "holdout,method,effort,agree_explicit,agree_prior\n";
+    for (const auto& h : config.holdouts) {
+      const std::string hname = planner::environment_name(h);
+      const std::vector<int>* ex = nullptr;
+      const std::vector<int>* pr = nullptr;
+      for (const auto& j : jobs_list) {
+        if (j.holdout != hname) continue;
+        if (j.cell.method == kExplicitTraining) ex = &greedy.at({j.holdout, j.key});
+        if (j.cell.method == kPrior) pr = &greedy.at({j.holdout, j.key});
+      }
+      for (const auto& j : jobs_list) {
+        if (j.holdout != hname || !ex || !pr) continue;
+        const auto& g = greedy.at({j.holdout, j.key});
+        int ae = 0, ap = 0;
+        for (std::size_t s2 = 0; s2 < g.size(); ++s2) {
+          ae += g[s2] == (*ex)[s2];
+          ap += g[s2] == (*pr)[s2];
+        }
+        agree += hname + "," + j.cell.method + "," + std::to_string(j.cell.effort) + "," +
+                 format_double(ae / static_cast<double>(g.size())) + "," + format_double(ap / static_cast<double>(g.size())) + "\n";
+      }
+    }
+    write_file_atomic(options.out / "agreement.csv", agree);
+    result.files.push_back(options.out / "agreement.csv");
     timing.seconds = seconds_since(t0);
     result.timings.push_back(timing);
   }

@@ -303,6 +303,74 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
     }
     claims.push_back(claim);
   }
+  // Does learning help? Explicit training and the filter at the largest E
+  // against the prior, on the raw safety metrics. The difference is how much
+  // worse the method is than the prior (collisions: method − prior; TTC and
+  // PET, where higher is safer: prior − method), so 'holds' = safer.
+  {
+    const auto raw_compare = [&](const char* id, const char* title, const std::string& a, int ea) {
+      ordered_json claim;
+      claim["id"] = id;
+      claim["title"] = title;
+      claim["statement"] = "difference = how much less safe the method is than the prior (collisions: method - prior; "
+                           "min_ttc, min_pet: prior - method); 'holds' = the method is safer";
+      const char* names[] = {"collisions", "min_ttc", "min_pet"};
+      for (int m = 0; m < 3; ++m) {
+        std::vector<double> d;
+        for (const auto& h : holdouts)
+          for (auto s : seeds) {
+            const auto* ra = index.find(h, a, ea, s);
+            const auto* rp = index.find(h, kPrior, 0, s);
+            if (!ra || !rp) continue;
+            if (m == 0) d.push_back((ra->raw.collisions > 0) - (rp->raw.collisions > 0));
+            if (m == 1) d.push_back(rp->raw.min_ttc - ra->raw.min_ttc);
+            if (m == 2) d.push_back(rp->raw.min_pet - ra->raw.min_pet);
+          }
+        claim["metrics"][names[m]] = interval_json(d, config, ++salt);
+      }
+      claims.push_back(claim);
+    };
+    raw_compare("explicit-vs-prior", "Explicit training safer than the prior", kExplicitTraining, 0);
+    if (!efforts.empty())
+      raw_compare("ef-vs-prior", "EF (largest E) safer than the prior", kExperienceFilter, efforts.back());
+    // Claim 3 as a distance: per seed |EF(E) − Explicit|, and whether it
+    // shrinks from the smallest to the largest E.
+    if (!efforts.empty()) {
+      ordered_json claim;
+      claim["id"] = "ef-distance-to-explicit";
+      claim["title"] = "|EF(E) − Explicit| shrinks as E grows";
+      claim["statement"] = "per seed |EF(E) - Explicit| of the normalized metric; verdict on |gap(E max)| - |gap(E min)|";
+      for (int m = 0; m < 3; ++m) {
+        ordered_json per = ordered_json::array();
+        std::vector<double> shrink;
+        for (int e : efforts) {
+          std::vector<double> g;
+          for (const auto& h : holdouts)
+            for (auto s : seeds) {
+              const auto* ef = index.find(h, kExperienceFilter, e, s);
+              const auto* ex = index.find(h, kExplicitTraining, 0, s);
+              if (ef && ex) g.push_back(std::abs(norm_of(*ef, m) - norm_of(*ex, m)));
+            }
+          ordered_json j;
+          j["effort"] = e;
+          j["mean_abs_gap"] = g.empty() ? 0.0 : mean_std(g).mean;
+          per.push_back(j);
+        }
+        for (const auto& h : holdouts)
+          for (auto s : seeds) {
+            const auto* hi = index.find(h, kExperienceFilter, efforts.back(), s);
+            const auto* lo = index.find(h, kExperienceFilter, efforts.front(), s);
+            const auto* ex = index.find(h, kExplicitTraining, 0, s);
+            if (hi && lo && ex)
+              shrink.push_back(std::abs(norm_of(*hi, m) - norm_of(*ex, m)) - std::abs(norm_of(*lo, m) - norm_of(*ex, m)));
+          }
+        auto j = interval_json(shrink, config, ++salt);
+        j["per_effort"] = per;
+        claim["metrics"][kMetrics[m]] = j;
+      }
+      claims.push_back(claim);
+    }
+  }
   if (std::any_of(trials.begin(), trials.end(), [](const TrialRow& t) { return t.method == kExperienceFilterFitted; }))
     compare("fitted-vs-fixed-lengthscale", "EF fitted ℓ < EF ℓ = 1 (all E)", "Beyond the paper: the fitted lengthscale beats l = 1",
             kExperienceFilterFitted, kExperienceFilter, 0);
