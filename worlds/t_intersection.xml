@@ -102,5 +102,5 @@
 
   <episode dt_s="0.05" max_time_s="30" deadlock_speed_mps="0.1" deadlock_time_s="10" goal_radius_m="4"/>
 
-  <modia drop_after_unseen_s="1.0" stop_hold_s="1.5"/>
+  <modia drop_after_unseen_s="1.0" stop_hold_s="1.5" decision_period_s="0"/>
 </world>

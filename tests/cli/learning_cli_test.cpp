@@ -32,7 +32,7 @@ std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 TEST_CASE("learning cli: learn counts the histories and writes the learned model") {
   TempDir dir;
   write_env(dir, "no-low-cautious", 0);
-  const auto r = run_efsim("learn --histories " + q(dir.path) + " --env no-low-cautious --prior-count 10 --out " +
+  const auto r = run_efsim("learn --histories " + q(dir.path) + " --env no-low-cautious --count observation --prior-count 10 --out " +
                            q(dir / "m.json"));
   CHECK(r.status == 0);
   CHECK(r.out.find("environment no-low-cautious: 2 episodes, 10 steps, 4 transitions counted (2 distinct (s,a,s'))") !=
@@ -51,7 +51,7 @@ TEST_CASE("learning cli: filter prints the weight table and writes the filtered 
   write_env(dir, "no-low-aggressive", 10);
   write_env(dir, "yes-high-normal", 20);
   for (const char* env : {"no-low-cautious", "no-low-aggressive", "yes-high-normal"})
-    REQUIRE(run_efsim("learn --histories " + q(dir.path) + " --env " + env + " --out " + q(dir / (std::string(env) + ".json")))
+    REQUIRE(run_efsim("learn --histories " + q(dir.path) + " --env " + env + " --count observation --out " + q(dir / (std::string(env) + ".json")))
                 .status == 0);
   const std::string models = " --models " + q(dir / "no-low-cautious.json") + " " + q(dir / "no-low-aggressive.json") +
                              " " + q(dir / "yes-high-normal.json");
@@ -104,7 +104,7 @@ TEST_CASE("learning cli: bad input exits 1 with the message, usage errors exit 2
   r = run_efsim("filter --models " + q(dir / "bad2.json") + " --at no-low-normal --out " + q(dir / "f.json"));
   CHECK(r.status == 1);
   CHECK(r.err.find("bad2.json:1: malformed JSON") != std::string::npos);
-  REQUIRE(run_efsim("learn --histories " + q(dir.path) + " --env no-low-cautious --out " + q(dir / "m.json")).status == 0);
+  REQUIRE(run_efsim("learn --histories " + q(dir.path) + " --env no-low-cautious --count observation --out " + q(dir / "m.json")).status == 0);
   r = run_efsim("filter --models " + q(dir / "m.json") + " --at no-low-nope --out " + q(dir / "f.json"));
   CHECK(r.status == 1);
   CHECK(r.err.find("efsim: unknown environment 'no-low-nope'") == 0);

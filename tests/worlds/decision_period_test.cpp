@@ -60,13 +60,13 @@ TEST_CASE("decision period must be a whole multiple of dt, reported at <modia>'s
     while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) xml.append(buf, n);
     std::fclose(f);
   }
-  const std::string from = "stop_hold_s=\"1.5\"";
+  const std::string from = "decision_period_s=\"0\"";
   const auto at = xml.find(from);
   REQUIRE(at != std::string::npos);
   int line = 1;
   for (std::size_t i = 0; i < at; ++i) line += xml[i] == '\n';
   std::string bad = xml;
-  bad.replace(at, from.size(), from + " decision_period_s=\"0.12\"");
+  bad.replace(at, from.size(), "decision_period_s=\"0.12\"");
   try {
     worlds::parse_world(bad, "w.xml");
     FAIL("no error");
@@ -76,7 +76,7 @@ TEST_CASE("decision period must be a whole multiple of dt, reported at <modia>'s
                                        "of <episode dt_s> 0.050000");
   }
   std::string good = xml;
-  good.replace(at, from.size(), from + " decision_period_s=\"0.25\"");
+  good.replace(at, from.size(), "decision_period_s=\"0.25\"");
   const auto sc = worlds::parse_world(good, "w.xml");
   CHECK(agents::decision_steps(sc.episode, sc.modia) == 5);
 }

@@ -165,6 +165,9 @@ void run(const Opts& o) {
             << "  claims:  " << (fs::path(o.out) / "summary.json").string() << "\n"
             << "  models:  " << (fs::path(o.out) / "models").string() << "/\n";
   if (!report.empty()) std::cout << "  report:  " << report.string() << "\n";
+  if (config.holdouts.size() == 1)
+    std::cout << "  every holdout: efsim experiment --holdout all --trials 30 (its results: README, \"Results on this "
+                 "machine\")\n";
 }
 
 struct ReportOpts {

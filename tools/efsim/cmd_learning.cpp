@@ -23,6 +23,7 @@ namespace pl = efsim::planner;
 struct LearnArgs {
   std::string histories, env, params, out;
   double prior_count = 2000;
+  std::string count = "belief";  // what a step counts (planner::CountSource); belief is consistent (README)
 };
 
 void run_learn(const LearnArgs& a) {
@@ -31,7 +32,7 @@ void run_learn(const LearnArgs& a) {
   if (!(a.prior_count > 0)) throw std::invalid_argument("--prior-count: must be > 0");
   const auto histories = pl::read_histories_dir(a.histories, env);
   pl::TransitionCounts counts;
-  const auto sum = pl::count_histories(counts, histories);
+  const auto sum = pl::count_histories(counts, histories, pl::parse_count_source(a.count));
   std::printf("environment %s: %zu episodes, %zu steps, %zu transitions counted (%zu distinct (s,a,s'))\n",
               env.c_str(), sum.episodes, sum.steps, sum.transitions, counts.size());
   pl::save_model(a.out, pl::ModelFile::learned(env, counts, a.prior_count, params));
@@ -107,6 +108,11 @@ void register_learning_commands(CLI::App& app) {
       ->capture_default_str();
   learn->add_option("--params", learn_args->params,
                     "JSON object of prior model parameters (StopUncontrolledParams fields); default: SPEC values");
+  learn->add_option("--count", learn_args->count,
+                    "What a step counts as the rival's state: belief (the DC's most likely state, recorded\n"
+                    "in the history as RIVAL:OBS:STATE) or observation (the raw observation, SPEC §3)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"belief", "observation"}));
   learn->add_option("--out", learn_args->out, "Learned model file to write (JSON)")->required();
   learn->callback([learn_args] { run_learn(*learn_args); });
 
