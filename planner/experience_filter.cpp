@@ -18,16 +18,18 @@ const char* filter_method_name(FilterMethod m) {
     case FilterMethod::entire_pooled: return "entire-pooled";
     case FilterMethod::entire_mean: return "entire-mean";
     case FilterMethod::explicit_training: return "explicit";
+    case FilterMethod::gaussian_counts: return "gaussian-counts";
   }
   return "?";
 }
 
 FilterMethod parse_filter_method(const std::string& name) {
   for (auto m : {FilterMethod::gaussian, FilterMethod::nearest, FilterMethod::inverse_distance,
-                 FilterMethod::entire_pooled, FilterMethod::entire_mean, FilterMethod::explicit_training})
+                 FilterMethod::entire_pooled, FilterMethod::entire_mean, FilterMethod::explicit_training,
+                 FilterMethod::gaussian_counts})
     if (name == filter_method_name(m)) return m;
   throw std::invalid_argument("unknown filter method '" + name +
-                              "': want gaussian|nearest|inverse-distance|entire-pooled|entire-mean|explicit");
+                              "': want gaussian|nearest|inverse-distance|entire-pooled|entire-mean|explicit|gaussian-counts");
 }
 
 std::vector<double> kernel_weights(std::span<const EnvPoint> sources, const EnvPoint& target,
@@ -36,7 +38,8 @@ std::vector<double> kernel_weights(std::span<const EnvPoint> sources, const EnvP
   if (n == 0) throw std::invalid_argument("kernel_weights: no source");
   std::vector<double> w(n, 0.0);
   switch (options.method) {
-    case FilterMethod::gaussian: {
+    case FilterMethod::gaussian:
+    case FilterMethod::gaussian_counts: {
       const auto& ls = options.lengthscales;
       if (ls.size() != 1 && ls.size() != 3)
         throw std::invalid_argument("lengthscales: want 1 or 3 values, got " + std::to_string(ls.size()));
@@ -156,10 +159,25 @@ FilterResult experience_filter(std::span<const ModelFile> sources, const std::st
       std::vector<EnvPoint> xs;
       for (std::size_t i = 0; i < n; ++i) xs.push_back(norm.apply(pts[i]));
       r.weights = kernel_weights(xs, norm.apply(m.coordinates), options);
-      if (options.method == FilterMethod::gaussian) {
+      if (options.method == FilterMethod::gaussian || options.method == FilterMethod::gaussian_counts) {
         m.sigma = options.sigma;
         m.lengthscales = options.lengthscales;
       }
+    }
+    if (options.method == FilterMethod::gaussian_counts) {
+      TransitionCounts mixed;
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto& s = sources[i];
+        if (s.kind != ModelFile::Kind::learned)
+          throw std::invalid_argument("gaussian-counts: source '" + s.env + "' is not a learned model (no counts)");
+        if (s.prior_count != sources[0].prior_count)
+          throw std::invalid_argument("gaussian-counts: source '" + s.env + "' has a different prior_count");
+        if (r.weights[i] == 0) continue;
+        for (const auto& [k, v] : s.counts.entries()) mixed.add(k.s, k.a, k.next, r.weights[i] * v);
+      }
+      m.T = posterior_mean(mixed, sources[0].prior_count, make_stop_uncontrolled(m.params).T);
+      for (std::size_t i = 0; i < n; ++i) m.sources.push_back({sources[i].env, r.weights[i]});
+      return r;
     }
     std::vector<std::vector<SparseRows>> tables;
     std::vector<double> used;

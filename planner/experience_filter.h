@@ -25,8 +25,14 @@ enum class FilterMethod {
   entire_pooled,     // "entire dataset" as the paper words it: all sources' counts pooled, same prior
   entire_mean,       // "entire dataset" as the public code did it: mean of the sources' T
   explicit_training, // the target environment's own model (must be among the sources)
+  // Beyond the paper (issue 9), coverage-aware: the gaussian weights mix the
+  // sources' Dirichlet COUNTS per (s,a) row, m = Σ_i w_i m_i, and the model is
+  // the posterior mean under the same prior, T = (c·T_prior + m)/(c + Σ m).
+  // A source with no data in a row adds nothing there, where the paper's
+  // filter averages its posterior mean, i.e. the prior, into that row.
+  gaussian_counts,
 };
-// "gaussian" | "nearest" | "inverse-distance" | "entire-pooled" | "entire-mean" | "explicit"
+// "gaussian" | "nearest" | "inverse-distance" | "entire-pooled" | "entire-mean" | "explicit" | "gaussian-counts"
 const char* filter_method_name(FilterMethod m);
 FilterMethod parse_filter_method(const std::string& name);  // throws std::invalid_argument
 

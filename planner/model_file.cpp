@@ -310,7 +310,8 @@ ModelFile model_from_json_text(const std::string& text, const std::string& name)
   m.method = r.str(need("method"), "method");
   // Every name experience_filter() writes (filter_method_name), so its output loads back.
   static const std::set<std::string> methods{"gaussian",      "nearest",     "inverse-distance",
-                                             "entire-pooled", "entire-mean", "explicit"};
+                                             "entire-pooled", "entire-mean", "explicit",
+                                             "gaussian-counts"};
   if (!methods.count(m.method)) r.fail("method", "unknown method '" + m.method + "'");
   if (j.contains("sigma")) m.sigma = r.num(j["sigma"], "sigma");
   if (!(m.sigma > 0)) r.fail("sigma", "must be > 0");

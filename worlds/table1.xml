@@ -27,6 +27,9 @@
                              trials: trials per (method, effort) cell; seeds first_seed..first_seed+trials-1
      <experience_filter>     kernel gaussian: σ² exp(−‖x−xᵢ‖²/2ℓ²); lengthscale a number or "fitted"
                              (leave-one-environment-out likelihood, per_axis="true" for one ℓ per axis)
+                             coverage_aware [beyond the paper: true; paper false]: also evaluate the
+                             coverage-aware filter (experience-filter-counts: the kernel weights mix
+                             the sources' counts per row; a source without data there adds nothing)
      <entire_dataset>        variant pooled (the paper's wording: one model from pooled counts)
                              or mean (the public code: the average of the normalized T's)
      <statistics>            bootstrap of paired differences over the shared seeds -->
@@ -34,7 +37,7 @@
   <world file="t_intersection.xml" decision_period_s="0.5"/>
   <training environments="all" seeds="0..100" prior_count="2000" count="belief" exploration="0.1"/>
   <evaluation holdout="no-low-normal" efforts="3,6,9,12,15" trials="15" first_seed="0"/>
-  <experience_filter kernel="gaussian" sigma="1" lengthscale="1" per_axis="false"/>
+  <experience_filter kernel="gaussian" sigma="1" lengthscale="1" per_axis="false" coverage_aware="true"/>
   <entire_dataset variant="pooled"/>
   <statistics bootstrap_samples="10000" bootstrap_seed="2023" confidence="0.95"/>
 </experiment>

@@ -42,7 +42,7 @@ TEST_CASE("decision period: one history step and one decision per 10 simulation 
     }
   }
   CHECK(any_state);
-  // Counting beliefs uses the recorded states; they differ from raw observations somewhere.
+  // Counting beliefs uses the recorded states: the same pairs, one per consecutive observed planner step.
   planner::TransitionCounts by_obs, by_belief;
   planner::add_history(by_obs, r.history, planner::CountSource::observation);
   planner::add_history(by_belief, r.history, planner::CountSource::belief);

@@ -128,7 +128,8 @@ void register_learning_commands(CLI::App& app) {
   filter->add_option("--at", filter_args->at, "Target environment VIS-DENSITY-BEHAVIOR")->required();
   filter->add_option("--kernel", filter_args->kernel,
                      "gaussian | nearest | inverse-distance | entire-pooled (pooled counts) | entire-mean "
-                     "(mean of T, as the public code) | explicit (the target's own model)")
+                     "(mean of T, as the public code) | explicit (the target's own model) |\n"
+                     "gaussian-counts (beyond the paper: the gaussian weights mix the sources' counts per row)")
       ->capture_default_str();
   filter->add_option("--lengthscale", filter_args->lengthscale,
                      "Gaussian lengthscale in normalized units: one value, or three (visibility density behavior)")

@@ -211,7 +211,10 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
       c.trials = el.integer("trials", c.trials, 1, 1000000);
       c.first_trial_seed = static_cast<std::uint64_t>(el.number("first_seed", 0, 0, 1e15));
     } else if (name == "experience_filter") {
-      Element el(e, file, {"kernel", "sigma", "lengthscale", "per_axis"});
+      Element el(e, file, {"kernel", "sigma", "lengthscale", "per_axis", "coverage_aware"});
+      const std::string ca = el.text("coverage_aware", "false");
+      if (ca != "true" && ca != "false") el.fail("attribute 'coverage_aware': want true or false");
+      c.coverage_aware = ca == "true";
       const std::string k = el.text("kernel", "gaussian");
       if (k != "gaussian") el.fail("attribute 'kernel': '" + k + "': the protocol's filter is gaussian");
       c.sigma = el.number("sigma", c.sigma, 1e-9, 1e9);

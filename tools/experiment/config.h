@@ -36,6 +36,10 @@ struct ExperimentConfig {
   double sigma = 1, lengthscale = 1;             // gaussian kernel
   KernelChoice kernel = KernelChoice::fixed;
   bool per_axis_fit = false;
+  // <experience_filter coverage_aware>: also evaluate the coverage-aware
+  // filter (planner FilterMethod::gaussian_counts) as method
+  // experience-filter-counts; beyond the paper.
+  bool coverage_aware = false;
   EntireVariant entire = EntireVariant::pooled;
   int bootstrap_samples = 10000;
   std::uint64_t bootstrap_seed = 2023;

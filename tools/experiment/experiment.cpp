@@ -254,6 +254,11 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         ef.sigma = config.sigma;
         ef.lengthscales = {config.lengthscale};
         cells.push_back({kExperienceFilter, e, planner::experience_filter(sources, hname, ef).model});
+        if (config.coverage_aware) {
+          planner::FilterOptions cov = ef;
+          cov.method = planner::FilterMethod::gaussian_counts;
+          cells.push_back({kExperienceFilterCounts, e, planner::experience_filter(sources, hname, cov).model});
+        }
         if (config.kernel == KernelChoice::fitted) {
           // Leave-one-out needs two environments; with one the filter is that
           // environment's model whatever ℓ is, so the config's ℓ stands.

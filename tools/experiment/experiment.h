@@ -62,6 +62,7 @@ struct ExperimentResult {
 // Method names as they appear in the outputs.
 inline constexpr const char* kExperienceFilter = "experience-filter";
 inline constexpr const char* kExperienceFilterFitted = "experience-filter-fitted";
+inline constexpr const char* kExperienceFilterCounts = "experience-filter-counts";  // coverage-aware (beyond the paper)
 inline constexpr const char* kEntireDataset = "entire-dataset";
 inline constexpr const char* kNearestNeighbour = "nearest-neighbour";
 inline constexpr const char* kExplicitTraining = "explicit-training";

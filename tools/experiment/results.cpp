@@ -34,7 +34,7 @@ std::string pm(const MeanStd& m) { return fmt(m.mean) + " ± " + fmt(m.std); }
 
 // Method order of the paper's table, then ours.
 int method_rank(const std::string& m) {
-  static const std::vector<std::string> order{kExperienceFilter, kExperienceFilterFitted, kEntireDataset,
+  static const std::vector<std::string> order{kExperienceFilter, kExperienceFilterFitted, kExperienceFilterCounts, kEntireDataset,
                                               kNearestNeighbour, kExplicitTraining, kPrior};
   const auto it = std::find(order.begin(), order.end(), m);
   return static_cast<int>(it - order.begin());
@@ -43,6 +43,7 @@ int method_rank(const std::string& m) {
 std::string display(const std::string& m) {
   if (m == kExperienceFilter) return "Experience Filter";
   if (m == kExperienceFilterFitted) return "Experience Filter (fitted ℓ)";
+  if (m == kExperienceFilterCounts) return "Experience Filter (coverage-aware)";
   if (m == kEntireDataset) return "Entire dataset";
   if (m == kNearestNeighbour) return "Nearest neighbour";
   if (m == kExplicitTraining) return "Explicit training";
