@@ -36,13 +36,13 @@ TEST_CASE("learn --count: belief states vs raw observations, and a history witho
   CHECK(o.counts.at(100, 2, 132) == 1);
   CHECK(o.counts.at(132, 2, 100) == 1);
 
-  TempDir old;
+  TempDir old;  // no states at all; the first record checked is step 1 (the lookup of t+1 comes first)
   h.steps = {{Action::go, {{4, 100}}}, {Action::go, {{4, 132}}}};
   const std::vector<EpisodeHistory> hs2{h};
   write_histories(histories_path(old.path, "no-low-normal"), hs2);
   const auto r = run_efsim("learn --histories " + q(old.path) + " --env no-low-normal --out " + q(old / "m.json"));
   CHECK(r.status == 1);
-  CHECK(r.err == "efsim: history no-low-normal seed 2 step 0 rival 4: no belief state recorded (count observations "
+  CHECK(r.err == "efsim: history no-low-normal seed 2 step 1 rival 4: no belief state recorded (count observations "
                  "instead)\n");
   CHECK_FALSE(std::filesystem::exists(old / "m.json"));
   CHECK(run_efsim("learn --histories " + q(old.path) + " --env no-low-normal --count states --out " + q(old / "m.json"))
