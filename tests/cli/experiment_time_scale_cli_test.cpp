@@ -49,4 +49,10 @@ TEST_CASE("experiment: bad decision period is exit 1 naming the config, run.json
   CHECK(sum == doctest::Approx(1.0));
   CHECK(mix["action_share"]["edge"].get<double>() > 0.05);  // half the released steps explore
   CHECK(mix["transitions"].get<double>() > 0);
+  // The conflict metrics reach the table.
+  const std::string csv = read_all(dir / "r" / "table1.csv");
+  CHECK(csv.substr(0, csv.find('\n')).find(",min_ttc_mean,min_ttc_std,min_pet_mean,min_pet_std") != std::string::npos);
+  const std::string md = read_all(dir / "r" / "table1.md");
+  CHECK(md.find("| timeout | min TTC (s) | min PET (s) |") != std::string::npos);
+  CHECK(md.find("| Prior (no learning) | − |") != std::string::npos);
 }

@@ -141,10 +141,12 @@ std::vector<CellSummary> summarize_cells(const std::vector<TrialRow>& trials) {
     c.method = std::get<3>(key);
     c.effort = std::get<2>(key);
     c.n = rows.size();
-    std::vector<double> v[3];
+    std::vector<double> v[3], ttc, pet;
     double total = 0;
     for (const auto* r : rows) {
       for (int m = 0; m < 3; ++m) v[m].push_back(norm_of(*r, m));
+      ttc.push_back(r->raw.min_ttc);
+      pet.push_back(r->raw.min_pet);
       c.goals += r->raw.outcome == "goal";
       c.deadlocks += r->raw.outcome == "deadlock";
       c.timeouts += r->raw.outcome == "timeout";
@@ -155,6 +157,8 @@ std::vector<CellSummary> summarize_cells(const std::vector<TrialRow>& trials) {
     c.discomfort = mean_std(v[1]);
     c.time_taken = mean_std(v[2]);
     c.mean_total_time = total / static_cast<double>(rows.size());
+    c.min_ttc = mean_std(ttc);
+    c.min_pet = mean_std(pet);
     out.push_back(c);
   }
   return out;
@@ -186,7 +190,7 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
         "holdout,method,effort,n,collision_risk_mean,collision_risk_std,discomfort_mean,discomfort_std,"
         "time_taken_mean,time_taken_std,goals,collisions,deadlocks,timeouts,mean_total_time,"
         "paper_collision_risk_mean,paper_collision_risk_std,paper_discomfort_mean,paper_discomfort_std,"
-        "paper_time_taken_mean,paper_time_taken_std\n";
+        "paper_time_taken_mean,paper_time_taken_std,min_ttc_mean,min_ttc_std,min_pet_mean,min_pet_std\n";
     for (const auto& c : cells) {
       t += c.holdout + "," + c.method + "," + std::to_string(c.effort) + "," + std::to_string(c.n) + "," +
            format_double(c.collision_risk.mean) + "," + format_double(c.collision_risk.std) + "," +
@@ -200,6 +204,8 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
              "," + fmt(p->time) + "," + fmt(p->time_sd);
       else
         t += ",,,,,,";
+      t += "," + format_double(c.min_ttc.mean) + "," + format_double(c.min_ttc.std) + "," +
+           format_double(c.min_pet.mean) + "," + format_double(c.min_pet.std);
       t += "\n";
     }
     put("table1.csv", t);
@@ -390,8 +396,8 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
     for (const auto& h : sections) {
       t += "\n## Held-out environment: " + (h == "all" ? std::string("all (pooled over every holdout)") : h) + "\n\n";
       t += "| method | E | collision risk | discomfort | time taken | paper: collision risk | paper: discomfort | "
-           "paper: time taken | goal | collided | deadlock | timeout |\n";
-      t += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "paper: time taken | goal | collided | deadlock | timeout | min TTC (s) | min PET (s) |\n";
+      t += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
       std::string last;
       for (const auto& c : cells) {
         if (c.holdout != h) continue;
@@ -403,7 +409,9 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
                       " | " + fmt(p->time) + " ± " + fmt(p->time_sd)
                 : std::string("| |")) +
              " | " + std::to_string(c.goals) + "/" + std::to_string(c.n) + " | " + std::to_string(c.collisions) +
-             " | " + std::to_string(c.deadlocks) + " | " + std::to_string(c.timeouts) + " |\n";
+             " | " + std::to_string(c.deadlocks) + " | " + std::to_string(c.timeouts) + " | " +
+             fmt(c.min_ttc.mean, 2) + " ± " + fmt(c.min_ttc.std, 2) + " | " + fmt(c.min_pet.mean, 2) + " ± " +
+             fmt(c.min_pet.std, 2) + " |\n";
         last = c.method;
       }
     }

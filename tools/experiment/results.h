@@ -25,6 +25,7 @@ struct CellSummary {
   MeanStd collision_risk, discomfort, time_taken;
   std::size_t goals = 0, collisions = 0, deadlocks = 0, timeouts = 0;
   double mean_total_time = 0;
+  MeanStd min_ttc, min_pet;  // raw seconds (capped at 10; higher is safer), agents/conflict_metrics.h
 };
 std::vector<CellSummary> summarize_cells(const std::vector<TrialRow>& trials);
 
