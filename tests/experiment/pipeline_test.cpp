@@ -24,7 +24,7 @@ namespace {
 // Deterministic in (env, seed, model): the model enters through its QMDP
 // values, so different methods give different metrics.
 EpisodeRun fake_episode(const std::string& env, std::uint64_t seed, const planner::Pomdp&,
-                        const planner::QmdpPolicy& policy, double) {
+                        const planner::QmdpPolicy& policy, double, bool) {
   std::mt19937_64 rng(seed * 1000003u + std::hash<std::string>{}(env) % 1000);
   EpisodeRun r;
   r.history.env = env;
@@ -94,7 +94,10 @@ TEST_CASE("the pipeline writes every output and a rerun reuses the cache byte fo
   CHECK(summary["claims"][5]["id"] == "ef-distance-to-explicit");
   // The prior method is the prior model: it agrees with itself on every state.
   const std::string agreement = read_file(dir / "agreement.csv");
-  CHECK(first_line(agreement) == "holdout,method,effort,agree_explicit,agree_prior");
+  CHECK(first_line(agreement) ==
+        "holdout,method,effort,agree_explicit,agree_prior,beliefs_visited,agree_explicit_visited,agree_prior_visited");
+  // The fake episodes record no beliefs: 0 visited, shares left empty.
+  CHECK(agreement.find("\nno-low-normal,prior,0,1,1,0,,\n") != std::string::npos);
   CHECK(agreement.find("\nno-low-normal,prior,0,") != std::string::npos);
   CHECK(agreement.find("\nno-low-normal,explicit-training,0,1,") != std::string::npos);
   CHECK(trials.find(",prior,0,") != std::string::npos);

@@ -3,14 +3,26 @@
 #include "agents/episode.h"
 
 namespace efsim::experiment {
+namespace {
+// Every DC's belief at each planner step (after its update).
+struct BeliefRecorder : agents::StepObserver {
+  std::vector<std::vector<double>> beliefs;
+  void on_step(const agents::StepView& v) override {
+    if (!v.planner_step || !v.components) return;
+    for (const auto& [id, dc] : *v.components) beliefs.push_back(dc.belief);
+  }
+};
+}  // namespace
 
 EpisodeFn simulator_episodes(std::shared_ptr<const agents::Scenario> scenario) {
   return [scenario](const std::string& env, std::uint64_t seed, const planner::Pomdp& model,
-                    const planner::QmdpPolicy& policy, double exploration) {
+                    const planner::QmdpPolicy& policy, double exploration, bool record_beliefs) {
     const auto selection = agents::select_environment(*scenario, env);
     agents::EpisodeOptions options;
     options.exploration.rate = exploration;
-    auto r = agents::run_episode(*scenario, selection, seed, model, policy, options);
+    BeliefRecorder recorder;
+    auto r = agents::run_episode(*scenario, selection, seed, model, policy, options,
+                                 record_beliefs ? &recorder : nullptr);
     EpisodeRun out;
     out.metrics.outcome = agents::outcome_name(r.outcome);
     out.metrics.min_distance = r.metrics.min_distance;
@@ -22,6 +34,7 @@ EpisodeFn simulator_episodes(std::shared_ptr<const agents::Scenario> scenario) {
     out.metrics.min_ttc = r.metrics.min_ttc;
     out.metrics.min_pet = r.metrics.min_pet;
     out.history = std::move(r.history);
+    out.beliefs = std::move(recorder.beliefs);
     return out;
   };
 }

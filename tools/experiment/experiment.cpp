@@ -187,7 +187,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         std::vector<EpisodeRun> runs(seeds.size());
         parallel_for(seeds.size(), jobs, progress,
                      [&](std::size_t i) {
-                       runs[i] = episode(name, seeds[i], prior.pomdp, prior.policy, config.exploration);
+                       runs[i] = episode(name, seeds[i], prior.pomdp, prior.policy, config.exploration, false);
                      });
         std::vector<TrialMetrics> m;
         for (auto& r : runs) {
@@ -319,19 +319,23 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     // Greedy QMDP action per state (point-mass belief) of every cell's model,
     // for the action agreement of each method with Explicit and the prior.
     std::map<std::pair<std::string, std::string>, std::vector<int>> greedy;  // (holdout, cell) -> actions
+    std::map<std::pair<std::string, std::string>, planner::QmdpPolicy> policies;  // (holdout, cell) -> policy
     for (const auto& j : jobs_list) {
       const fs::path p = cache / "evaluation" / j.holdout / (j.key + ".csv");
       std::vector<TrialMetrics> metrics;
       if (fs::exists(p)) {
         metrics = read_metrics_file(p, trial_seeds);
         timing.episodes_cached += metrics.size();
-        greedy[{j.holdout, j.key}] = greedy_actions(solve(planner::to_pomdp(j.cell.model)).policy);
+        const Solved solved = solve(planner::to_pomdp(j.cell.model));
+        greedy[{j.holdout, j.key}] = greedy_actions(solved.policy);
+        policies[{j.holdout, j.key}] = solved.policy;
       } else {
         const Solved model = solve(planner::to_pomdp(j.cell.model));
         greedy[{j.holdout, j.key}] = greedy_actions(model.policy);
+        policies[{j.holdout, j.key}] = model.policy;
         metrics.resize(trial_seeds.size());
         parallel_for(trial_seeds.size(), jobs, progress, [&](std::size_t i) {
-          metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy, 0.0).metrics;
+          metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy, 0.0, false).metrics;
         });
         write_file_atomic(p, metrics_file_text(trial_seeds, metrics));
         timing.episodes_run += metrics.size();
@@ -342,15 +346,37 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     progress.finish();
     // agreement.csv: the share of the 192 states (point-mass beliefs) on which
     // a cell's greedy QMDP action equals Explicit training's and the prior's.
-    std::string agree = "holdout,method,effort,agree_explicit,agree_prior\n";
+    // The *_visited columns: the same on every DC belief visited in the
+    // prior's evaluation episodes of that holdout (rerun to record them).
+    std::string agree =
+        "holdout,method,effort,agree_explicit,agree_prior,beliefs_visited,agree_explicit_visited,agree_prior_visited\n";
     for (const auto& h : config.holdouts) {
       const std::string hname = planner::environment_name(h);
       const std::vector<int>* ex = nullptr;
       const std::vector<int>* pr = nullptr;
+      const planner::QmdpPolicy* ex_policy = nullptr;
+      const planner::QmdpPolicy* pr_policy = nullptr;
+      const Job* prior_job = nullptr;
       for (const auto& j : jobs_list) {
         if (j.holdout != hname) continue;
-        if (j.cell.method == kExplicitTraining) ex = &greedy.at({j.holdout, j.key});
-        if (j.cell.method == kPrior) pr = &greedy.at({j.holdout, j.key});
+        if (j.cell.method == kExplicitTraining) ex = &greedy.at({j.holdout, j.key}), ex_policy = &policies.at({j.holdout, j.key});
+        if (j.cell.method == kPrior) pr = &greedy.at({j.holdout, j.key}), pr_policy = &policies.at({j.holdout, j.key}), prior_job = &j;
+      }
+      std::vector<std::vector<double>> visited;
+      if (prior_job) {
+        const Solved pm = solve(planner::to_pomdp(prior_job->cell.model));
+        std::vector<std::vector<std::vector<double>>> per(trial_seeds.size());
+        Progress quiet(nullptr, false, "beliefs", 0, "episodes");
+        parallel_for(trial_seeds.size(), jobs, quiet, [&](std::size_t i) {
+          per[i] = episode(hname, trial_seeds[i], pm.pomdp, pm.policy, 0.0, true).beliefs;
+        });
+        for (auto& v : per)
+          for (auto& b : v) visited.push_back(std::move(b));
+      }
+      std::vector<int> ex_visited, pr_visited;
+      for (const auto& b : visited) {
+        ex_visited.push_back(ex_policy ? ex_policy->action(b) : -1);
+        pr_visited.push_back(pr_policy ? pr_policy->action(b) : -1);
       }
       for (const auto& j : jobs_list) {
         if (j.holdout != hname || !ex || !pr) continue;
@@ -360,8 +386,19 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
           ae += g[s2] == (*ex)[s2];
           ap += g[s2] == (*pr)[s2];
         }
+        const auto& pol = policies.at({j.holdout, j.key});
+        std::size_t ve = 0, vp = 0;
+        for (std::size_t i = 0; i < visited.size(); ++i) {
+          const int a = pol.action(visited[i]);
+          ve += a == ex_visited[i];
+          vp += a == pr_visited[i];
+        }
+        const double nv = static_cast<double>(visited.size());
+        // No visited belief (no DC ever): the shares are undefined, left empty.
         agree += hname + "," + j.cell.method + "," + std::to_string(j.cell.effort) + "," +
-                 format_double(ae / static_cast<double>(g.size())) + "," + format_double(ap / static_cast<double>(g.size())) + "\n";
+                 format_double(ae / static_cast<double>(g.size())) + "," + format_double(ap / static_cast<double>(g.size())) +
+                 "," + std::to_string(visited.size()) + "," + (visited.empty() ? "" : format_double(ve / nv)) + "," +
+                 (visited.empty() ? "" : format_double(vp / nv)) + "\n";
       }
     }
     write_file_atomic(options.out / "agreement.csv", agree);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "planner/history.h"
 #include "planner/pomdp.h"
@@ -28,6 +29,9 @@ struct TrialMetrics {
 struct EpisodeRun {
   TrialMetrics metrics;
   planner::EpisodeHistory history;
+  // Every DC's belief after each planner step's update; filled only when the
+  // caller asks (record_beliefs), for the action agreement on visited beliefs.
+  std::vector<std::vector<double>> beliefs;
 };
 
 // Runs one episode of `env` with `seed`, the ego on MODIA with (model,
@@ -36,6 +40,7 @@ struct EpisodeRun {
 // function of its arguments.
 using EpisodeFn = std::function<EpisodeRun(const std::string& env, std::uint64_t seed,
                                            const planner::Pomdp& model,
-                                           const planner::QmdpPolicy& policy, double exploration)>;
+                                           const planner::QmdpPolicy& policy, double exploration,
+                                           bool record_beliefs)>;
 
 }  // namespace efsim::experiment
