@@ -51,7 +51,7 @@ EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint
                           const planner::Pomdp& model, const planner::QmdpPolicy& policy,
                           const EpisodeOptions& options, StepObserver* observer) {
   EpisodeStepper stepper(sc, env, seed, model, policy, options, observer);
-  while (!stepper.done()) stepper.advance(stepper.decide().action);
+  while (!stepper.done()) stepper.advance(stepper.policy_action());
   return stepper.take_result();
 }
 

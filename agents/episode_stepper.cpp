@@ -10,7 +10,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "agents/conflict_metrics.h"
 #include "agents/ego.h"
+#include "agents/exploration.h"
 #include "agents/random.h"
 #include "agents/traffic.h"
 #include "sim/world.h"
@@ -107,7 +109,16 @@ struct EpisodeStepper::State {
   bool released_at_observe = false;
   Percept percept;
   planner::ModiaDecision decision;
+  planner::Action wanted = planner::Action::stop;  // the built-in policy's action, after exploration
   std::vector<planner::DcInput> inputs;
+  // The planner runs every `period` simulation steps (<modia
+  // decision_period_s>); in between the ego holds the planner's action and
+  // nothing is sensed, so beliefs, the history and the learned model all
+  // describe one planner step. period 1 is the paper's every-0.05 s planner.
+  int period = 1;
+  Explorer explorer;
+  std::optional<ConflictMonitor> conflicts;
+  bool planner_step() const { return k % period == 0; }
 
   State(const Scenario& scenario, const EnvSelection& e, std::uint64_t seed, const planner::Pomdp& model,
         const planner::QmdpPolicy& policy, const EpisodeOptions& o, StepObserver* obs)
@@ -122,10 +133,13 @@ struct EpisodeStepper::State {
             stop_line_s(route, scenario.stop_line_a, scenario.stop_line_b, scenario)),
         ego_id(world.add_vehicle(ego.footprint(), scenario.ego.height_m, sim::BodyRole::ego)),
         traffic(scenario, e.behavior, e.density.vehicles, world),
-        modia(model, policy, modia_config(scenario)) {
+        modia(model, policy, modia_config(scenario)),
+        period(decision_steps(scenario.episode, scenario.modia)),
+        explorer(o.exploration, seed, e.name) {
     traffic.set_ego_path(route, sc.ego.length_m, sc.ego.width_m, ego.stop_line_s());
     traffic.spawn_initial(rng, {ego_id, ego.footprint(), ego.speed()});
     perception.emplace(sc, world, traffic, ego, ego_id);
+    conflicts.emplace(route, traffic.routes());
     res.env = env.name;
     res.seed = seed;
     res.history.env = env.name;
@@ -160,6 +174,10 @@ struct EpisodeStepper::State {
     // (practically impossible) zero distance is the worst score, not the best.
     res.metrics.collision_risk = std::isfinite(min_dist) ? 1.0 / std::max(min_dist, 0.01) : 0.0;
     res.metrics.time_taken = ego.released() ? res.metrics.total_time - ego.release_time() : 0.0;
+    const ConflictMetrics cm = conflicts->result();
+    res.metrics.min_ttc = cm.min_ttc;
+    res.metrics.min_pet = cm.min_pet;
+    res.metrics.conflict_rivals = cm.conflict_rivals;
   }
 
   sim::Snapshot snapshot() const {
@@ -205,9 +223,11 @@ const Percept& EpisodeStepper::observe() {
   State& s = *s_;
   if (s.finished) throw std::logic_error("episode: observe() after the episode ended");
   if (!s.observed) {
-    s.percept = s.perception->sense(s.ego, s.rng, s.options.record_rays && s.observer);
-    s.percept_t = s.k * s.dt;
-    s.released_at_observe = s.ego.released();
+    if (s.planner_step()) {  // between planner steps the last percept holds
+      s.percept = s.perception->sense(s.ego, s.rng, s.options.record_rays && s.observer);
+      s.percept_t = s.k * s.dt;
+      s.released_at_observe = s.ego.released();
+    }
     s.observed = s.any_percept = true;
   }
   return s.percept;
@@ -218,6 +238,8 @@ const planner::ModiaDecision& EpisodeStepper::decide() {
   State& s = *s_;
   observe();
   if (s.decided) return s.decision;
+  s.decided = true;
+  if (!s.planner_step()) return s.decision;  // held since the last planner step
   const bool released = s.released_at_observe;
   if (s.options.policy == EgoPolicy::modia) {
     s.inputs.clear();
@@ -229,15 +251,21 @@ const planner::ModiaDecision& EpisodeStepper::decide() {
     s.decision.planned = planner::Action::go;
     s.decision.reason = released ? planner::DecisionReason::no_dc : planner::DecisionReason::stop_sign_rule;
   }
-  s.decided = true;
+  s.wanted = s.explorer.choose(s.decision.action, released);
   return s.decision;
+}
+
+planner::Action EpisodeStepper::policy_action() {
+  decide();
+  return s_->wanted;
 }
 
 planner::Action EpisodeStepper::advance(planner::Action wanted) {
   State& s = *s_;
   if (s.finished) throw std::logic_error("episode: advance() after the episode ended");
   observe();
-  if (!s.decided) {  // an external agent chose: no DC was consulted this step
+  const bool planner_step = s.planner_step();
+  if (!s.decided && planner_step) {  // an external agent chose: no DC was consulted this step
     s.decision = {};
     s.decision.action = s.decision.planned = wanted;
   }
@@ -269,11 +297,32 @@ planner::Action EpisodeStepper::advance(planner::Action wanted) {
     }
   }
   s.min_dist = std::min(s.min_dist, nearest);
+  {
+    std::vector<PathState> rs;
+    rs.reserve(s.traffic.rivals().size());
+    for (const auto& r : s.traffic.rivals()) rs.push_back({r.id, r.route, r.s, r.speed, r.box.length, r.box.width});
+    s.conflicts->observe((k + 1) * dt, {-1, -1, ego.center_s(), ego.speed(), sc.ego.length_m, sc.ego.width_m}, rs);
+  }
 
-  planner::HistoryStep hs;
-  hs.applied = applied;
-  for (const auto& r : percept.rivals) hs.observations.push_back({r.id, r.observation});
-  s.res.history.steps.push_back(std::move(hs));
+  if (planner_step) {
+    // One history step per planner step; its action is the one applied right
+    // after the observations (the ego holds it for the period). With MODIA,
+    // each rival also records its DC's most likely state after the update.
+    planner::HistoryStep hs;
+    hs.applied = applied;
+    const auto& dcs = s.modia.components();
+    for (const auto& r : percept.rivals) {
+      planner::RivalObservation ro{r.id, r.observation, -1};
+      if (s.options.policy == EgoPolicy::modia && s.decided)
+        if (const auto it = dcs.find(r.id); it != dcs.end()) {
+          const auto& b = it->second.belief;
+          ro.state = static_cast<int>(std::max_element(b.begin(), b.end()) - b.begin());
+        }
+      hs.observations.push_back(ro);
+    }
+    s.res.history.steps.push_back(std::move(hs));
+    s.prev = applied;
+  }
 
   TraceRow row;
   row.t = (k + 1) * dt;
@@ -304,12 +353,12 @@ planner::Action EpisodeStepper::advance(planner::Action wanted) {
     v.decision = &s.decision;
     v.components = &s.modia.components();
     v.released = s.released_at_observe;
+    v.planner_step = planner_step;
     v.applied = applied;
     v.traffic = &s.traffic;
     v.collided_with = collided_with;
     s.observer->on_step(v);
   }
-  s.prev = applied;
   s.k = k + 1;
   s.observed = s.decided = false;
 

@@ -44,6 +44,11 @@ class EpisodeStepper {
   // The built-in policy's decision for the current step (observes first if
   // needed). MODIA updates its DCs once per step; later calls return the same.
   const planner::ModiaDecision& decide();
+  // The action the built-in policy executes this step: decide()'s action, or
+  // a random one when training exploration (EpisodeOptions::exploration)
+  // fires. Between planner steps (<modia decision_period_s>) decide() and
+  // this hold the last planner step's choice.
+  planner::Action policy_action();
   // Executes `wanted` (the ego may still hold it back: stop-sign rule, car
   // ahead) and moves the world one step; returns the action actually applied.
   // Throws std::logic_error when done().

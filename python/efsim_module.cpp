@@ -414,6 +414,8 @@ PYBIND11_MODULE(_efsim, m) {
         return p ? py::object(percept_dict(*p)) : py::object(py::none());
       }, "The percept of the last observe() (None before the first).")
       .def("decide", [](Stepper& s) { return decision_dict(s.s->decide()); })
+      .def("policy_action", [](Stepper& s) { return static_cast<int>(s.s->policy_action()); },
+           "The action the built-in policy executes this step (decide()'s, or an exploration draw).")
       .def("advance", [](Stepper& s, int action) {
         const auto a = to_action(action);
         py::gil_scoped_release nogil;

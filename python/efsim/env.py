@@ -120,7 +120,7 @@ class Env:
         info = {}
         if action is None:
             decision = self.stepper.decide()
-            action = decision["action"]
+            action = self.stepper.policy_action()
             info["decision"] = decision
             info["components"] = self.stepper.components
         elif not self.action_space.contains(action):

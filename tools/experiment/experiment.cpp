@@ -106,6 +106,18 @@ std::vector<TrialMetrics> read_metrics_file(const fs::path& path, const std::vec
   return out;
 }
 
+// The greedy action at each point-mass belief (one per state).
+std::vector<int> greedy_actions(const planner::QmdpPolicy& policy) {
+  std::vector<int> out(planner::kNumStates);
+  std::vector<double> b(planner::kNumStates, 0.0);
+  for (int s = 0; s < planner::kNumStates; ++s) {
+    b[static_cast<std::size_t>(s)] = 1;
+    out[static_cast<std::size_t>(s)] = policy.action(b);
+    b[static_cast<std::size_t>(s)] = 0;
+  }
+  return out;
+}
+
 struct Cell {
   std::string method;
   int effort = 0;
@@ -120,7 +132,10 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
   const int jobs = thread_count(options);
   // The build is part of the key: a rebuilt efsim may simulate differently.
   const std::string version = std::string(EFSIM_VERSION) + " " + options.build_id;
-  const std::string world_key = content_hash(world_text);
+  // The world's bytes plus what the config changes about the episodes.
+  const std::string world_key =
+      content_hash(world_text + "\ndecision_period_s=" + format_double(config.decision_period_s));
+  const std::string explore_key = "\nexploration=" + format_double(config.exploration);
   const fs::path cache = options.out / "cache";
   for (const char* sub : {"training", "evaluation"}) {
     fs::create_directories(cache / sub);
@@ -151,7 +166,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     for (const auto& env : config.training_envs) {
       const std::string name = planner::environment_name(env);
       const std::string key = content_hash(version + "\ntraining\n" + world_key + "\n" + name + "\n" +
-                                           seeds_text(config.training_seeds));
+                                           seeds_text(config.training_seeds) + explore_key);
       todo.emplace_back(env, key);
     }
     std::size_t to_run = 0;
@@ -171,7 +186,9 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         const auto& seeds = config.training_seeds;
         std::vector<EpisodeRun> runs(seeds.size());
         parallel_for(seeds.size(), jobs, progress,
-                     [&](std::size_t i) { runs[i] = episode(name, seeds[i], prior.pomdp, prior.policy); });
+                     [&](std::size_t i) {
+                       runs[i] = episode(name, seeds[i], prior.pomdp, prior.policy, config.exploration, false);
+                     });
         std::vector<TrialMetrics> m;
         for (auto& r : runs) {
           m.push_back(r.metrics);
@@ -183,7 +200,13 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         timing.episodes_run += seeds.size();
       }
       planner::TransitionCounts counts;
-      planner::count_histories(counts, histories);
+      planner::count_histories(counts, histories, config.count);
+      for (const auto& [k, v] : counts.entries()) {
+        result.training_mix.transitions += v;
+        result.training_mix.per_action[k.a] += v;
+        if (planner::StateTuple::from_index(k.s).blocking)
+          result.training_mix.blocking_yes += v;
+      }
       learned.emplace(name, ModelFile::learned(name, counts, config.prior_count, prior_params));
     }
     progress.finish();
@@ -231,6 +254,11 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         ef.sigma = config.sigma;
         ef.lengthscales = {config.lengthscale};
         cells.push_back({kExperienceFilter, e, planner::experience_filter(sources, hname, ef).model});
+        if (config.coverage_aware) {
+          planner::FilterOptions cov = ef;
+          cov.method = planner::FilterMethod::gaussian_counts;
+          cells.push_back({kExperienceFilterCounts, e, planner::experience_filter(sources, hname, cov).model});
+        }
         if (config.kernel == KernelChoice::fitted) {
           // Leave-one-out needs two environments; with one the filter is that
           // environment's model whatever ℓ is, so the config's ℓ stands.
@@ -263,6 +291,8 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         throw std::invalid_argument("explicit training at " + hname +
                                     " needs it among the training environments");
       cells.push_back({kExplicitTraining, 0, own->second});
+      // The prior with no data: its posterior mean is the prior T exactly.
+      cells.push_back({kPrior, 0, ModelFile::learned(hname, planner::TransitionCounts{}, config.prior_count, prior_params)});
       fs::create_directories(options.out / "models" / hname);
       fs::create_directories(cache / "evaluation" / hname);
       remove_stale_temporaries(options.out / "models" / hname);
@@ -286,17 +316,26 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     for (const auto& j : jobs_list)
       if (!fs::exists(cache / "evaluation" / j.holdout / (j.key + ".csv"))) to_run += trial_seeds.size();
     Progress progress(options.log, options.terminal, "evaluation", to_run, "episodes");
+    // Greedy QMDP action per state (point-mass belief) of every cell's model,
+    // for the action agreement of each method with Explicit and the prior.
+    std::map<std::pair<std::string, std::string>, std::vector<int>> greedy;  // (holdout, cell) -> actions
+    std::map<std::pair<std::string, std::string>, planner::QmdpPolicy> policies;  // (holdout, cell) -> policy
     for (const auto& j : jobs_list) {
       const fs::path p = cache / "evaluation" / j.holdout / (j.key + ".csv");
       std::vector<TrialMetrics> metrics;
       if (fs::exists(p)) {
         metrics = read_metrics_file(p, trial_seeds);
         timing.episodes_cached += metrics.size();
+        const Solved solved = solve(planner::to_pomdp(j.cell.model));
+        greedy[{j.holdout, j.key}] = greedy_actions(solved.policy);
+        policies[{j.holdout, j.key}] = solved.policy;
       } else {
         const Solved model = solve(planner::to_pomdp(j.cell.model));
+        greedy[{j.holdout, j.key}] = greedy_actions(model.policy);
+        policies[{j.holdout, j.key}] = model.policy;
         metrics.resize(trial_seeds.size());
         parallel_for(trial_seeds.size(), jobs, progress, [&](std::size_t i) {
-          metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy).metrics;
+          metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy, 0.0, false).metrics;
         });
         write_file_atomic(p, metrics_file_text(trial_seeds, metrics));
         timing.episodes_run += metrics.size();
@@ -305,6 +344,65 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         result.trials.push_back({j.holdout, j.cell.method, j.cell.effort, trial_seeds[i], metrics[i], 0, 0, 0});
     }
     progress.finish();
+    // agreement.csv: the share of the 192 states (point-mass beliefs) on which
+    // a cell's greedy QMDP action equals Explicit training's and the prior's.
+    // The *_visited columns: the same on every DC belief visited in the
+    // prior's evaluation episodes of that holdout (rerun to record them).
+    std::string agree =
+        "holdout,method,effort,agree_explicit,agree_prior,beliefs_visited,agree_explicit_visited,agree_prior_visited\n";
+    for (const auto& h : config.holdouts) {
+      const std::string hname = planner::environment_name(h);
+      const std::vector<int>* ex = nullptr;
+      const std::vector<int>* pr = nullptr;
+      const planner::QmdpPolicy* ex_policy = nullptr;
+      const planner::QmdpPolicy* pr_policy = nullptr;
+      const Job* prior_job = nullptr;
+      for (const auto& j : jobs_list) {
+        if (j.holdout != hname) continue;
+        if (j.cell.method == kExplicitTraining) ex = &greedy.at({j.holdout, j.key}), ex_policy = &policies.at({j.holdout, j.key});
+        if (j.cell.method == kPrior) pr = &greedy.at({j.holdout, j.key}), pr_policy = &policies.at({j.holdout, j.key}), prior_job = &j;
+      }
+      std::vector<std::vector<double>> visited;
+      if (prior_job) {
+        const Solved pm = solve(planner::to_pomdp(prior_job->cell.model));
+        std::vector<std::vector<std::vector<double>>> per(trial_seeds.size());
+        Progress quiet(nullptr, false, "beliefs", 0, "episodes");
+        parallel_for(trial_seeds.size(), jobs, quiet, [&](std::size_t i) {
+          per[i] = episode(hname, trial_seeds[i], pm.pomdp, pm.policy, 0.0, true).beliefs;
+        });
+        for (auto& v : per)
+          for (auto& b : v) visited.push_back(std::move(b));
+      }
+      std::vector<int> ex_visited, pr_visited;
+      for (const auto& b : visited) {
+        ex_visited.push_back(ex_policy ? ex_policy->action(b) : -1);
+        pr_visited.push_back(pr_policy ? pr_policy->action(b) : -1);
+      }
+      for (const auto& j : jobs_list) {
+        if (j.holdout != hname || !ex || !pr) continue;
+        const auto& g = greedy.at({j.holdout, j.key});
+        int ae = 0, ap = 0;
+        for (std::size_t s2 = 0; s2 < g.size(); ++s2) {
+          ae += g[s2] == (*ex)[s2];
+          ap += g[s2] == (*pr)[s2];
+        }
+        const auto& pol = policies.at({j.holdout, j.key});
+        std::size_t ve = 0, vp = 0;
+        for (std::size_t i = 0; i < visited.size(); ++i) {
+          const int a = pol.action(visited[i]);
+          ve += a == ex_visited[i];
+          vp += a == pr_visited[i];
+        }
+        const double nv = static_cast<double>(visited.size());
+        // No visited belief (no DC ever): the shares are undefined, left empty.
+        agree += hname + "," + j.cell.method + "," + std::to_string(j.cell.effort) + "," +
+                 format_double(ae / static_cast<double>(g.size())) + "," + format_double(ap / static_cast<double>(g.size())) +
+                 "," + std::to_string(visited.size()) + "," + (visited.empty() ? "" : format_double(ve / nv)) + "," +
+                 (visited.empty() ? "" : format_double(vp / nv)) + "\n";
+      }
+    }
+    write_file_atomic(options.out / "agreement.csv", agree);
+    result.files.push_back(options.out / "agreement.csv");
     timing.seconds = seconds_since(t0);
     result.timings.push_back(timing);
   }

@@ -34,8 +34,8 @@ std::string pm(const MeanStd& m) { return fmt(m.mean) + " ± " + fmt(m.std); }
 
 // Method order of the paper's table, then ours.
 int method_rank(const std::string& m) {
-  static const std::vector<std::string> order{kExperienceFilter, kExperienceFilterFitted, kEntireDataset,
-                                              kNearestNeighbour, kExplicitTraining};
+  static const std::vector<std::string> order{kExperienceFilter, kExperienceFilterFitted, kExperienceFilterCounts, kEntireDataset,
+                                              kNearestNeighbour, kExplicitTraining, kPrior};
   const auto it = std::find(order.begin(), order.end(), m);
   return static_cast<int>(it - order.begin());
 }
@@ -43,9 +43,11 @@ int method_rank(const std::string& m) {
 std::string display(const std::string& m) {
   if (m == kExperienceFilter) return "Experience Filter";
   if (m == kExperienceFilterFitted) return "Experience Filter (fitted ℓ)";
+  if (m == kExperienceFilterCounts) return "Experience Filter (coverage-aware)";
   if (m == kEntireDataset) return "Entire dataset";
   if (m == kNearestNeighbour) return "Nearest neighbour";
   if (m == kExplicitTraining) return "Explicit training";
+  if (m == kPrior) return "Prior (no learning)";
   return m;
 }
 
@@ -139,10 +141,12 @@ std::vector<CellSummary> summarize_cells(const std::vector<TrialRow>& trials) {
     c.method = std::get<3>(key);
     c.effort = std::get<2>(key);
     c.n = rows.size();
-    std::vector<double> v[3];
+    std::vector<double> v[3], ttc, pet;
     double total = 0;
     for (const auto* r : rows) {
       for (int m = 0; m < 3; ++m) v[m].push_back(norm_of(*r, m));
+      ttc.push_back(r->raw.min_ttc);
+      pet.push_back(r->raw.min_pet);
       c.goals += r->raw.outcome == "goal";
       c.deadlocks += r->raw.outcome == "deadlock";
       c.timeouts += r->raw.outcome == "timeout";
@@ -153,6 +157,8 @@ std::vector<CellSummary> summarize_cells(const std::vector<TrialRow>& trials) {
     c.discomfort = mean_std(v[1]);
     c.time_taken = mean_std(v[2]);
     c.mean_total_time = total / static_cast<double>(rows.size());
+    c.min_ttc = mean_std(ttc);
+    c.min_pet = mean_std(pet);
     out.push_back(c);
   }
   return out;
@@ -184,7 +190,7 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
         "holdout,method,effort,n,collision_risk_mean,collision_risk_std,discomfort_mean,discomfort_std,"
         "time_taken_mean,time_taken_std,goals,collisions,deadlocks,timeouts,mean_total_time,"
         "paper_collision_risk_mean,paper_collision_risk_std,paper_discomfort_mean,paper_discomfort_std,"
-        "paper_time_taken_mean,paper_time_taken_std\n";
+        "paper_time_taken_mean,paper_time_taken_std,min_ttc_mean,min_ttc_std,min_pet_mean,min_pet_std\n";
     for (const auto& c : cells) {
       t += c.holdout + "," + c.method + "," + std::to_string(c.effort) + "," + std::to_string(c.n) + "," +
            format_double(c.collision_risk.mean) + "," + format_double(c.collision_risk.std) + "," +
@@ -198,6 +204,8 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
              "," + fmt(p->time) + "," + fmt(p->time_sd);
       else
         t += ",,,,,,";
+      t += "," + format_double(c.min_ttc.mean) + "," + format_double(c.min_ttc.std) + "," +
+           format_double(c.min_pet.mean) + "," + format_double(c.min_pet.std);
       t += "\n";
     }
     put("table1.csv", t);
@@ -302,6 +310,74 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
     }
     claims.push_back(claim);
   }
+  // Does learning help? Explicit training and the filter at the largest E
+  // against the prior, on the raw safety metrics. The difference is how much
+  // worse the method is than the prior (collisions: method − prior; TTC and
+  // PET, where higher is safer: prior − method), so 'holds' = safer.
+  {
+    const auto raw_compare = [&](const char* id, const char* title, const std::string& a, int ea) {
+      ordered_json claim;
+      claim["id"] = id;
+      claim["title"] = title;
+      claim["statement"] = "difference = how much less safe the method is than the prior (collisions: method - prior; "
+                           "min_ttc, min_pet: prior - method); 'holds' = the method is safer";
+      const char* names[] = {"collisions", "min_ttc", "min_pet"};
+      for (int m = 0; m < 3; ++m) {
+        std::vector<double> d;
+        for (const auto& h : holdouts)
+          for (auto s : seeds) {
+            const auto* ra = index.find(h, a, ea, s);
+            const auto* rp = index.find(h, kPrior, 0, s);
+            if (!ra || !rp) continue;
+            if (m == 0) d.push_back((ra->raw.collisions > 0) - (rp->raw.collisions > 0));
+            if (m == 1) d.push_back(rp->raw.min_ttc - ra->raw.min_ttc);
+            if (m == 2) d.push_back(rp->raw.min_pet - ra->raw.min_pet);
+          }
+        claim["metrics"][names[m]] = interval_json(d, config, ++salt);
+      }
+      claims.push_back(claim);
+    };
+    raw_compare("explicit-vs-prior", "Explicit training safer than the prior", kExplicitTraining, 0);
+    if (!efforts.empty())
+      raw_compare("ef-vs-prior", "EF (largest E) safer than the prior", kExperienceFilter, efforts.back());
+    // Claim 3 as a distance: per seed |EF(E) − Explicit|, and whether it
+    // shrinks from the smallest to the largest E.
+    if (!efforts.empty()) {
+      ordered_json claim;
+      claim["id"] = "ef-distance-to-explicit";
+      claim["title"] = "|EF(E) − Explicit| shrinks as E grows";
+      claim["statement"] = "per seed |EF(E) - Explicit| of the normalized metric; verdict on |gap(E max)| - |gap(E min)|";
+      for (int m = 0; m < 3; ++m) {
+        ordered_json per = ordered_json::array();
+        std::vector<double> shrink;
+        for (int e : efforts) {
+          std::vector<double> g;
+          for (const auto& h : holdouts)
+            for (auto s : seeds) {
+              const auto* ef = index.find(h, kExperienceFilter, e, s);
+              const auto* ex = index.find(h, kExplicitTraining, 0, s);
+              if (ef && ex) g.push_back(std::abs(norm_of(*ef, m) - norm_of(*ex, m)));
+            }
+          ordered_json j;
+          j["effort"] = e;
+          j["mean_abs_gap"] = g.empty() ? 0.0 : mean_std(g).mean;
+          per.push_back(j);
+        }
+        for (const auto& h : holdouts)
+          for (auto s : seeds) {
+            const auto* hi = index.find(h, kExperienceFilter, efforts.back(), s);
+            const auto* lo = index.find(h, kExperienceFilter, efforts.front(), s);
+            const auto* ex = index.find(h, kExplicitTraining, 0, s);
+            if (hi && lo && ex)
+              shrink.push_back(std::abs(norm_of(*hi, m) - norm_of(*ex, m)) - std::abs(norm_of(*lo, m) - norm_of(*ex, m)));
+          }
+        auto j = interval_json(shrink, config, ++salt);
+        j["per_effort"] = per;
+        claim["metrics"][kMetrics[m]] = j;
+      }
+      claims.push_back(claim);
+    }
+  }
   if (std::any_of(trials.begin(), trials.end(), [](const TrialRow& t) { return t.method == kExperienceFilterFitted; }))
     compare("fitted-vs-fixed-lengthscale", "EF fitted ℓ < EF ℓ = 1 (all E)", "Beyond the paper: the fitted lengthscale beats l = 1",
             kExperienceFilterFitted, kExperienceFilter, 0);
@@ -320,8 +396,8 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
     for (const auto& h : sections) {
       t += "\n## Held-out environment: " + (h == "all" ? std::string("all (pooled over every holdout)") : h) + "\n\n";
       t += "| method | E | collision risk | discomfort | time taken | paper: collision risk | paper: discomfort | "
-           "paper: time taken | goal | collided | deadlock | timeout |\n";
-      t += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "paper: time taken | goal | collided | deadlock | timeout | min TTC (s) | min PET (s) |\n";
+      t += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
       std::string last;
       for (const auto& c : cells) {
         if (c.holdout != h) continue;
@@ -333,7 +409,9 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
                       " | " + fmt(p->time) + " ± " + fmt(p->time_sd)
                 : std::string("| |")) +
              " | " + std::to_string(c.goals) + "/" + std::to_string(c.n) + " | " + std::to_string(c.collisions) +
-             " | " + std::to_string(c.deadlocks) + " | " + std::to_string(c.timeouts) + " |\n";
+             " | " + std::to_string(c.deadlocks) + " | " + std::to_string(c.timeouts) + " | " +
+             fmt(c.min_ttc.mean, 2) + " ± " + fmt(c.min_ttc.std, 2) + " | " + fmt(c.min_pet.mean, 2) + " ± " +
+             fmt(c.min_pet.std, 2) + " |\n";
         last = c.method;
       }
     }

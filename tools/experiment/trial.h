@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "planner/history.h"
 #include "planner/pomdp.h"
@@ -21,18 +22,25 @@ struct TrialMetrics {
   double time_taken = 0;     // s, from the end of the stop at the sign to the end of the crossing
   double total_time = 0;     // s
   int collisions = 0;
+  double min_ttc = 0;        // s, minimum time-to-collision with a crossing rival (capped, agents/conflict_metrics.h)
+  double min_pet = 0;        // s, minimum post-encroachment time (capped)
 };
 
 struct EpisodeRun {
   TrialMetrics metrics;
   planner::EpisodeHistory history;
+  // Every DC's belief after each planner step's update; filled only when the
+  // caller asks (record_beliefs), for the action agreement on visited beliefs.
+  std::vector<std::vector<double>> beliefs;
 };
 
 // Runs one episode of `env` with `seed`, the ego on MODIA with (model,
-// policy). Must be safe to call from several threads at once, and a pure
+// policy), exploring with probability `exploration` (training; 0 in
+// evaluation, agents/exploration.h). Must be safe to call from several threads at once, and a pure
 // function of its arguments.
 using EpisodeFn = std::function<EpisodeRun(const std::string& env, std::uint64_t seed,
                                            const planner::Pomdp& model,
-                                           const planner::QmdpPolicy& policy)>;
+                                           const planner::QmdpPolicy& policy, double exploration,
+                                           bool record_beliefs)>;
 
 }  // namespace efsim::experiment
