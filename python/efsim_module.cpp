@@ -143,6 +143,9 @@ py::dict metrics_dict(const agents::EpisodeMetrics& m) {
   out["time_taken"] = m.time_taken;
   out["total_time"] = m.total_time;
   out["collisions"] = m.collisions;
+  out["min_ttc"] = m.min_ttc;
+  out["min_pet"] = m.min_pet;
+  out["conflict_rivals"] = m.conflict_rivals;
   return out;
 }
 

@@ -60,7 +60,7 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
     CHECK_MESSAGE(std::filesystem::exists(res / ref), ref);
     ++refs;
   }
-  CHECK(refs == 10);  // the policy-map figure (3 panels), 4 sample episodes (a sheet and a video each), their profiles
+  CHECK(refs == 12);  // the policy-map figure (3 panels), 5 sample episodes (a sheet and a video each), their profiles
   // One efsim view page per sample episode, linked from the report.
   int pages = 0;
   for (std::size_t at = html.find("href=\""); at != std::string::npos; at = html.find("href=\"", at + 1)) {
@@ -69,7 +69,7 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
     CHECK_MESSAGE(read_text(res / ref).find("<script id=\"efsim-data\"") != std::string::npos, ref);
     ++pages;
   }
-  CHECK(pages == 4);
+  CHECK(pages == 5);  // one per method with a model: prior, EF, entire, NN, explicit
   CHECK(html.find("<svg") != std::string::npos);
   CHECK(html.find("Explicit training") != std::string::npos);
   // efsim report rewrites it from the results folder alone (no --world: no snapshots).
