@@ -58,6 +58,13 @@ foreach(dir planner sim agents worlds render)
 endforeach()
 add_subdirectory(tools)
 
+# libFuzzer targets for every reader (issue 10): a self-contained block, see
+# tests/fuzz/CMakeLists.txt. Off by default; needs clang-14 in its own build folder.
+option(EFSIM_FUZZ "Build the libFuzzer targets in tests/fuzz (configure with clang++-14)" OFF)
+if(EFSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 if(EFSIM_BUILD_TESTS)
   find_package(doctest REQUIRED CONFIG)
   enable_testing()

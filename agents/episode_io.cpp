@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <system_error>
+#include <unordered_map>
 
 namespace efsim::agents {
 namespace {
@@ -17,7 +18,9 @@ std::uint64_t parse_u64(const std::string& s, const std::string& whole) {
   std::uint64_t v = 0;
   const auto* end = s.data() + s.size();
   const auto [p, ec] = std::from_chars(s.data(), end, v);
-  if (s.empty() || ec != std::errc() || p != end) throw std::invalid_argument("bad seed range '" + whole + "'");
+  if (s.empty() || ec != std::errc() || p != end)
+    throw std::invalid_argument("bad seed range '" + whole + "': '" + s +
+                                "' is not a seed (a whole number from 0 to 18446744073709551615)");
   return v;
 }
 
@@ -39,14 +42,23 @@ std::vector<std::uint64_t> parse_seed_range(const std::string& text) {
   const auto dots = text.find("..");
   if (dots != std::string::npos) {
     const std::uint64_t a = parse_u64(text.substr(0, dots), text), b = parse_u64(text.substr(dots + 2), text);
-    if (b < a || b - a > 10'000'000) throw std::invalid_argument("bad seed range '" + text + "'");
+    if (b < a) throw std::invalid_argument("bad seed range '" + text + "': the last seed is below the first");
+    if (b - a >= kMaxSeeds)
+      throw std::invalid_argument("bad seed range '" + text + "': " + std::to_string(b - a) + " + 1 seeds, more than the limit of " +
+                                  std::to_string(kMaxSeeds));
     for (std::uint64_t s = a; s <= b; ++s) out.push_back(s);
     return out;
   }
   std::size_t start = 0;
+  std::unordered_map<std::uint64_t, std::size_t> seen;  // seed -> 1-based position
   while (true) {
     const auto comma = text.find(',', start);
     out.push_back(parse_u64(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), text));
+    if (!seen.emplace(out.back(), out.size()).second)
+      throw std::invalid_argument("bad seed range '" + text + "': seed " + std::to_string(out.back()) + " is listed twice (items " +
+                                  std::to_string(seen[out.back()]) + " and " + std::to_string(out.size()) + ")");
+    if (out.size() > kMaxSeeds)
+      throw std::invalid_argument("bad seed range '" + text + "': more than the limit of " + std::to_string(kMaxSeeds) + " seeds");
     if (comma == std::string::npos) break;
     start = comma + 1;
   }

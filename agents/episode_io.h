@@ -12,8 +12,12 @@
 
 namespace efsim::agents {
 
+// At most this many seeds in one range or list.
+inline constexpr std::uint64_t kMaxSeeds = 10'000'000;
+
 // "A..B" (inclusive), "A,B,C" or "A". Throws std::invalid_argument
-// "bad seed range '...'" for anything else (empty, B < A, negative, junk).
+// "bad seed range '...': REASON" for anything else (empty, B < A, negative,
+// junk, overflow, a seed listed twice, more than kMaxSeeds seeds).
 std::vector<std::uint64_t> parse_seed_range(const std::string& text);
 
 // Writes `text` to `path` via a temporary file in the same folder + rename

@@ -56,7 +56,6 @@ struct BehaviorPreset {
 };
 
 struct TrafficSettings {
-  double radius_m = 100;        // rivals are kept alive within this distance of the junction
   double rival_length_m = 4.5;
   double rival_width_m = 1.8;
   double rival_height_m = 1.5;

@@ -15,6 +15,10 @@ std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
 }
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view data) {
+  // Refused before any byte is written: renaming a file over a directory fails
+  // and would leave the temporary behind (issue 10).
+  refuse_directory(path);
+  std::error_code ec;
   const auto tmp = temporary_sibling(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -23,12 +27,27 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data)
     out.flush();
     if (!out) {
       out.close();
-      std::error_code ec;
       std::filesystem::remove(tmp, ec);
       throw std::runtime_error(path.string() + ": write failed");
     }
   }
-  std::filesystem::rename(tmp, path);
+  move_into_place(tmp, path);
+}
+
+void refuse_directory(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path.string() + ": is a directory (want a file name)");
+}
+
+void move_into_place(const std::filesystem::path& tmp, const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error(path.string() + ": cannot replace (" + ec.message() + ")");
+  }
 }
 
 void remove_stale_temporaries(const std::filesystem::path& dir) {

@@ -12,6 +12,14 @@ namespace efsim::planner {
 // failed" (and removes the temporary) on failure.
 void write_file_atomic(const std::filesystem::path& path, std::string_view data);
 
+// Throws std::runtime_error "PATH: is a directory (want a file name)" when
+// `path` names an existing directory: checked before any work writes output.
+void refuse_directory(const std::filesystem::path& path);
+
+// Renames a complete temporary over `path`; on failure removes the temporary
+// and throws std::runtime_error "PATH: cannot replace (REASON)".
+void move_into_place(const std::filesystem::path& tmp, const std::filesystem::path& path);
+
 // The temporary name write_file_atomic uses for `path` in this process.
 std::filesystem::path temporary_sibling(const std::filesystem::path& path);
 

@@ -49,6 +49,9 @@ void write_histories(std::ostream& out, std::span<const EpisodeHistory> historie
         if (ro.observation < 0 || ro.observation >= kNumStates)
           throw std::invalid_argument("history observation " + std::to_string(ro.observation) +
                                       ": out of range 0..191");
+        if (&ro != &step.observations.front() &&
+            std::any_of(step.observations.data(), &ro, [&](const RivalObservation& o) { return o.rival_id == ro.rival_id; }))
+          throw std::invalid_argument("history rival_id " + std::to_string(ro.rival_id) + ": twice in one step");
         out << ' ' << ro.rival_id << ':' << ro.observation;
       }
       out << '\n';
@@ -112,6 +115,11 @@ std::vector<EpisodeHistory> read_histories(std::istream& in, const std::string& 
         fail("bad rival observation '" + tok + "': want RIVAL:OBS");
       if (ro.observation < 0 || ro.observation >= kNumStates)
         fail("observation " + std::to_string(ro.observation) + " out of range 0..191 in '" + tok + "'");
+      // The same rival twice in one step would be counted twice.
+      for (std::size_t j = 0; j + 1 < i; ++j)
+        if (step.observations[j].rival_id == ro.rival_id)
+          fail("rival " + std::to_string(ro.rival_id) + " appears twice in one step ('" + toks[j + 1] + "' and '" +
+               tok + "')");
       step.observations.push_back(ro);
     }
     out.back().steps.push_back(std::move(step));

@@ -53,12 +53,20 @@ constexpr ParamField kParamFields[] = {
 
 ojson params_to_json(const StopUncontrolledParams& p) {
   ojson j = ojson::object();
-  for (const auto& f : kParamFields) j[f.name] = p.*(f.member);
+  for (const auto& f : kParamFields) {
+    if (!std::isfinite(p.*(f.member)))
+      throw std::invalid_argument(std::string("model file: cannot write params.") + f.name + " = " +
+                                  std::to_string(p.*(f.member)) + " (not finite)");
+    j[f.name] = p.*(f.member);
+  }
   return j;
 }
 
 // A number written as an integer when it is one (counts stay readable).
+// The reader refuses non-finite numbers (JSON has none: nlohmann writes
+// null), so the writer refuses them too (issue 10: prior_count inf).
 ojson number(double v) {
+  if (!std::isfinite(v)) throw std::invalid_argument("model file: cannot write the non-finite number " + std::to_string(v));
   if (std::floor(v) == v && std::fabs(v) < 9.007199254740992e15) return static_cast<std::int64_t>(v);
   return v;
 }
@@ -249,6 +257,10 @@ json parse_json_text(const std::string& text, const std::string& name) {
     const auto pos = what.find("syntax error");
     throw std::runtime_error(name + ":" + std::to_string(line) + ": malformed JSON: " +
                              (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const json::out_of_range&) {
+    // nlohmann reports a number such as 1e999 as out_of_range without a position.
+    throw std::runtime_error(name + ": malformed JSON: a number is out of the range of a double "
+                             "(at most about 1.8e308)");
   }
 }
 
@@ -381,13 +393,17 @@ ModelFile load_model(const std::string& path) {
   return model_from_json_text(ss.str(), path);
 }
 
+StopUncontrolledParams params_from_json_text(const std::string& text, const std::string& name) {
+  const json j = parse_json_text(text, name);
+  return Reader(name).params(j);
+}
+
 StopUncontrolledParams load_params_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::stringstream ss;
   ss << in.rdbuf();
-  const json j = parse_json_text(ss.str(), path);
-  return Reader(path).params(j);
+  return params_from_json_text(ss.str(), path);
 }
 
 Pomdp load_model_pomdp(const std::string& path) { return to_pomdp(load_model(path)); }

@@ -73,6 +73,7 @@ ModelFile model_from_json_text(const std::string& text, const std::string& sourc
 // A JSON object of StopUncontrolledParams fields (missing keys keep the SPEC
 // default; unknown keys, non-numbers and invalid values are errors naming them).
 StopUncontrolledParams load_params_file(const std::string& path);
+StopUncontrolledParams params_from_json_text(const std::string& text, const std::string& source_name);
 
 void save_model(const std::string& path, const ModelFile& model);  // atomic: tmp + rename
 ModelFile load_model(const std::string& path);

@@ -1,11 +1,18 @@
 // .pomdp reader and writer. The reader tokenizes the whole file (':' is a
 // token of its own, '#' starts a comment), keeps each token's line for error
-// messages, fills dense T and O tables (so later entries simply overwrite
-// earlier ones), keeps the R entries as given and reduces them at the end.
+// messages, and logs every T and O write sparsely: a single entry appends one
+// (row, column, p); a row or matrix write first marks its rows as reset (all
+// earlier writes to them dropped) and appends only its nonzeros. At the end the
+// log is bucketed by row and the last write of each (row, column) wins, so
+// memory is proportional to the entries written plus |S|·|A| (issue 10: the
+// dense tables took 9.4 GB for a 20,000-state identity model). R entries are
+// kept as given and reduced at the end, also without dense |S|·|O| scratch.
 #include "planner/atomic_file.h"
 #include "planner/pomdp_file.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -43,6 +50,28 @@ std::vector<Token> tokenize(const std::string& text) {
   return out;
 }
 
+// A token as it may appear in a message: printable ASCII as is, anything else
+// (binary garbage, control bytes) as \xHH, and cut after 40 characters so a
+// megabyte-long token does not flood the terminal.
+std::string shown(const std::string& t) {
+  std::string out;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (i == 40) {
+      out += "...";
+      break;
+    }
+    const auto c = static_cast<unsigned char>(t[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", c);
+      out += buf;
+    }
+  }
+  return out;
+}
+
 bool parse_double(const std::string& s, double& v) {
   const char* b = s.data();
   const char* e = b + s.size();
@@ -71,6 +100,20 @@ std::string short_num(double v) {
   return s.str();
 }
 
+// One write to T or O: row = a·|S| + s (T: s, O: s'), column s' or o.
+struct Write {
+  std::uint32_t row;
+  std::int32_t col;
+  double p;
+};
+
+// One family (T or O) of sparse writes in file order.
+struct WriteLog {
+  std::vector<Write> log;
+  std::vector<std::uint32_t> reset;  // per row: log size at its last row write (earlier writes dropped)
+  std::vector<int> line;             // per row: line of the last write, 0 = never
+};
+
 struct REntry {
   int a, s, n, o;  // -1 = wildcard
   double value;
@@ -78,7 +121,8 @@ struct REntry {
 
 class Parser {
  public:
-  Parser(const std::string& text, std::string name) : name_(std::move(name)), tok_(tokenize(text)) {
+  Parser(const std::string& text, std::string name, std::vector<std::string>* notes)
+      : name_(std::move(name)), tok_(tokenize(text)), notes_(notes) {
     int last = 1;
     for (char c : text) last += c == '\n';
     eof_line_ = last;
@@ -101,10 +145,17 @@ class Parser {
   std::unordered_map<std::string, int> lookup_[3];
   bool declared_[3] = {false, false, false};
   std::vector<double> start_;
+  int start_line_ = 0;
   bool preamble_done_ = false;
-  std::vector<double> T_, O_;           // [(a*S + s)*S + s'], [(a*S + s')*O + o]
-  std::vector<int> T_line_, O_line_;    // per (a,row): line of the last write, 0 = never
+  WriteLog T_, O_;
   std::vector<REntry> R_;
+  std::vector<std::string>* notes_ = nullptr;
+  int renormalized_[3] = {0, 0, 0};  // T rows, O rows, start
+  std::string first_renormalized_[3];
+
+  static constexpr std::size_t kMaxElements = kPomdpMaxElements, kMaxRows = kPomdpMaxRows,
+                               kMaxWrites = kPomdpMaxWrites;
+  static constexpr double kSumTolerance = kPomdpSumTolerance;
 
   enum Kind { kState = 0, kAction = 1, kObs = 2 };
   static constexpr const char* kKindName[3] = {"state", "action", "observation"};
@@ -146,7 +197,7 @@ class Parser {
     while (!at_end() && !statement_starts(pos_)) {
       if (tok_[pos_].text == ":") {
         if (out.empty()) fail(tok_[pos_].line, "unexpected ':'");
-        fail(out.back().line, "unknown keyword '" + out.back().text + "'");
+        fail(out.back().line, "unknown keyword '" + shown(out.back().text) + "'");
       }
       out.push_back(tok_[pos_++]);
     }
@@ -155,12 +206,12 @@ class Parser {
 
   double number(const Token& t) const {
     double v;
-    if (!parse_double(t.text, v) || !std::isfinite(v)) fail(t.line, "bad number '" + t.text + "'");
+    if (!parse_double(t.text, v) || !std::isfinite(v)) fail(t.line, "bad number '" + shown(t.text) + "'");
     return v;
   }
   double probability(const Token& t) const {
     const double v = number(t);
-    if (v < 0 || v > 1) fail(t.line, "probability " + t.text + " outside [0,1]");
+    if (v < 0 || v > 1) fail(t.line, "probability " + shown(t.text) + " outside [0,1]");
     return v;
   }
 
@@ -170,7 +221,7 @@ class Parser {
     unsigned long v = 0;
     const auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
     if (r.ec != std::errc() || r.ptr != t.text.data() + t.text.size())
-      fail(t.line, "number '" + t.text + "' is too large");
+      fail(t.line, "number '" + shown(t.text) + "' is too large");
     return v;
   }
 
@@ -185,7 +236,7 @@ class Parser {
       fail(t.line, std::string(kKindName[k]) + " index " + t.text + " out of range (" +
                        std::to_string(names_[k].size()) + " " + kKindPlural[k] + ")");
     }
-    fail(t.line, std::string("unknown ") + kKindName[k] + " '" + t.text + "'");
+    fail(t.line, std::string("unknown ") + kKindName[k] + " '" + shown(t.text) + "'");
   }
 
   // Reads the element of an entry's header: "a", then ": s", ...
@@ -199,20 +250,26 @@ class Parser {
     if (declared_[k]) fail(line, std::string(kKindPlural[k]) + " declared twice");
     if (ops.empty()) fail(line, std::string(kKindPlural[k]) + ": want a count or names");
     if (ops.size() > 1 && all_digits(ops[0].text))
-      fail(ops[1].line, std::string(kKindPlural[k]) + ": unexpected '" + ops[1].text + "' after the count");
+      fail(ops[1].line, std::string(kKindPlural[k]) + ": unexpected '" + shown(ops[1].text) + "' after the count");
     if (ops.size() == 1 && all_digits(ops[0].text)) {
       const unsigned long n = count(ops[0]);
       if (n == 0) fail(ops[0].line, std::string(kKindPlural[k]) + ": count must be > 0");
+      if (n > kMaxElements)
+        fail(ops[0].line, std::string(kKindPlural[k]) + ": " + ops[0].text + " is more than the limit of " +
+                              std::to_string(kMaxElements));
       for (unsigned long i = 0; i < n; ++i) names_[k].push_back(std::to_string(i));
     } else {
       for (const Token& t : ops) {
         double num;
         if (t.text == "*" || parse_double(t.text, num))
-          fail(t.line, std::string(kKindPlural[k]) + ": want a count or names, got '" + t.text + "'");
+          fail(t.line, std::string(kKindPlural[k]) + ": want a count or names, got '" + shown(t.text) + "'");
         if (!lookup_[k].emplace(t.text, static_cast<int>(names_[k].size())).second)
-          fail(t.line, std::string("duplicate ") + kKindName[k] + " '" + t.text + "'");
+          fail(t.line, std::string("duplicate ") + kKindName[k] + " '" + shown(t.text) + "'");
         names_[k].push_back(t.text);
       }
+      if (names_[k].size() > kMaxElements)
+        fail(line, std::string(kKindPlural[k]) + ": " + std::to_string(names_[k].size()) +
+                       " names, more than the limit of " + std::to_string(kMaxElements));
     }
     declared_[k] = true;
   }
@@ -223,18 +280,22 @@ class Parser {
       if (!declared_[k])
         fail(line, std::string(kKindPlural[k]) + " must be declared before this line");
     if (!have_discount_) fail(line, "discount must be declared before this line");
-    T_.assign(A() * S() * S(), 0.0);
-    O_.assign(A() * S() * O(), 0.0);
-    T_line_.assign(A() * S(), 0);
-    O_line_.assign(A() * S(), 0);
+    if (S() * A() > kMaxRows)
+      fail(line, std::to_string(S()) + " states x " + std::to_string(A()) + " actions = " +
+                     std::to_string(S() * A()) + " rows, more than the limit of " +
+                     std::to_string(kMaxRows));
+    for (WriteLog* w : {&T_, &O_}) {
+      w->reset.assign(A() * S(), 0);
+      w->line.assign(A() * S(), 0);
+    }
     preamble_done_ = true;
   }
 
   void statement() {
     const Token kw = tok_[pos_];
     if (!statement_starts(pos_)) {
-      if (is_keyword(kw.text)) fail(kw.line, "expected ':' after '" + kw.text + "'");
-      fail(kw.line, "unexpected '" + kw.text + "' (want discount, values, states, actions, "
+      if (is_keyword(kw.text)) fail(kw.line, "expected ':' after '" + shown(kw.text) + "'");
+      fail(kw.line, "unexpected '" + shown(kw.text) + "' (want discount, values, states, actions, "
                     "observations, start, T, O or R)");
     }
     ++pos_;
@@ -251,7 +312,7 @@ class Parser {
       const auto ops = operands();
       if (ops.size() != 1) fail(line, "discount: want one number");
       discount_ = number(ops[0]);
-      if (discount_ < 0 || discount_ > 1) fail(ops[0].line, "discount " + ops[0].text + " outside [0,1]");
+      if (discount_ < 0 || discount_ > 1) fail(ops[0].line, "discount " + shown(ops[0].text) + " outside [0,1]");
       have_discount_ = true;
     } else if (kw.text == "values") {
       const auto ops = operands();
@@ -297,7 +358,12 @@ class Parser {
     start_.clear();
     double sum = 0;
     for (const Token& t : ops) sum += start_.emplace_back(probability(t));
-    if (std::abs(sum - 1) > 1e-9) fail(line, "start: sums to " + short_num(sum) + " (want 1)");
+    if (std::abs(sum - 1) > kSumTolerance)
+      fail(line, "start: sums to " + short_num(sum) + " (want 1 within " + short_num(kSumTolerance) + ")");
+    if (std::abs(sum - 1) > 1e-9) {  // within 1e-9 is kept as written (bit-exact round trips)
+      for (double& v : start_) v /= sum;
+      note(2, name_ + ":" + std::to_string(line) + ": start: sums to " + short_num(sum));
+    }
   }
 
   void start_list(bool include, const std::vector<Token>& ops, int line) {
@@ -324,52 +390,100 @@ class Parser {
     return r;
   }
 
-  // A dense block of `rows` x `cols` probabilities: numbers, `uniform`, or (square only) `identity`.
-  std::vector<double> prob_block(const char* what, std::size_t rows, std::size_t cols, int line,
-                                 bool allow_identity) {
+  // The operands of a row or matrix write: numbers, `uniform`, or (square
+  // matrices only) `identity`, as the nonzeros of each of `rows` rows.
+  struct Block {
+    enum Kind { kNumbers, kUniform, kIdentity } kind = kNumbers;
+    std::vector<double> values;  // rows x cols when kNumbers
+  };
+  Block prob_block(const char* what, std::size_t rows, std::size_t cols, int line, bool allow_identity) {
     const auto ops = operands();
-    std::vector<double> out(rows * cols, 0.0);
+    for (const Token& t : ops)
+      if (t.text == "reset")
+        fail(t.line, std::string(what) + ": 'reset' (return to the start belief) is not supported");
+    Block b;
     if (ops.size() == 1 && ops[0].text == "uniform") {
-      std::fill(out.begin(), out.end(), 1.0 / static_cast<double>(cols));
-      return out;
+      b.kind = Block::kUniform;
+      return b;
     }
     if (ops.size() == 1 && ops[0].text == "identity") {
       if (!allow_identity || rows != cols) fail(ops[0].line, std::string(what) + ": 'identity' needs a square matrix");
-      for (std::size_t i = 0; i < rows; ++i) out[i * cols + i] = 1;
-      return out;
+      b.kind = Block::kIdentity;
+      return b;
     }
     if (ops.size() != rows * cols)
       fail(ops.empty() ? line : ops.back().line,
            std::string(what) + ": want " + std::to_string(rows * cols) + " probabilities, got " +
                std::to_string(ops.size()));
-    for (std::size_t i = 0; i < ops.size(); ++i) out[i] = probability(ops[i]);
-    return out;
+    b.values.resize(ops.size());
+    for (std::size_t i = 0; i < ops.size(); ++i) b.values[i] = probability(ops[i]);
+    return b;
   }
 
-  // T and O share their shape: table[(a*S + r)*cols + c].
-  void matrix_entry(const char* what, Kind row_kind, Kind col_kind, std::vector<double>& table,
-                    std::vector<int>& row_line, int line) {
+  // Refuses a write that would take the log past kMaxWrites, before it is made.
+  void reserve_writes(const char* what, WriteLog& w, std::size_t rows, std::size_t per_row, int line) {
+    const std::size_t room = kMaxWrites - w.log.size();
+    if (per_row != 0 && rows > room / per_row)
+      fail(line, std::string(what) + ": this entry writes " + std::to_string(rows) + " x " +
+                     std::to_string(per_row) + " probabilities, more than the limit of " +
+                     std::to_string(kMaxWrites) + " written per matrix family");
+  }
+
+  // Starts row `row` afresh (a row or matrix write replaces everything before it).
+  void reset_row(WriteLog& w, std::size_t row, int line) {
+    w.reset[row] = static_cast<std::uint32_t>(w.log.size());
+    w.line[row] = line;
+  }
+
+  void write_rows(const char* what, WriteLog& w, const std::vector<int>& actions, const std::vector<int>& rows,
+                  std::size_t cols, const Block& b, std::size_t block_row0, int line) {
+    // Count before writing, so a wildcard expansion past the limit is refused
+    // before it takes the memory.
+    const std::size_t n_rows = actions.size() * rows.size();
+    if (b.kind == Block::kUniform) {
+      reserve_writes(what, w, n_rows, cols, line);
+    } else if (b.kind == Block::kIdentity) {
+      reserve_writes(what, w, n_rows, 1, line);
+    } else {
+      std::size_t nz = 0;
+      for (double v : b.values) nz += v != 0;
+      if (block_row0 == kWholeMatrix) reserve_writes(what, w, actions.size(), nz, line);
+      else reserve_writes(what, w, n_rows, nz, line);
+    }
+    for (int aa : actions)
+      for (int rr : rows) {
+        const std::size_t row = static_cast<std::size_t>(aa) * S() + static_cast<std::size_t>(rr);
+        reset_row(w, row, line);
+        const auto r32 = static_cast<std::uint32_t>(row);
+        if (b.kind == Block::kUniform) {
+          for (std::size_t c = 0; c < cols; ++c)
+            w.log.push_back({r32, static_cast<std::int32_t>(c), 1.0 / static_cast<double>(cols)});
+        } else if (b.kind == Block::kIdentity) {
+          w.log.push_back({r32, rr, 1.0});
+        } else {
+          const std::size_t br = block_row0 == kWholeMatrix ? static_cast<std::size_t>(rr) : 0;
+          for (std::size_t c = 0; c < cols; ++c)
+            if (const double v = b.values[br * cols + c]; v != 0)
+              w.log.push_back({r32, static_cast<std::int32_t>(c), v});
+        }
+      }
+  }
+
+  static constexpr std::size_t kWholeMatrix = static_cast<std::size_t>(-1);
+
+  void matrix_entry(const char* what, Kind row_kind, Kind col_kind, WriteLog& w, int line) {
     const std::size_t cols = names_[col_kind].size();
     const int a = element(kAction, next_token("action"));
     if (at_end() || peek().text != ":") {  // whole matrix
-      const auto m = prob_block(what, S(), cols, line, true);
-      for (int aa : range(a, A()))
-        for (std::size_t r = 0; r < S(); ++r) {
-          std::copy(m.begin() + static_cast<long>(r * cols), m.begin() + static_cast<long>((r + 1) * cols),
-                    table.begin() + static_cast<long>((aa * S() + r) * cols));
-          row_line[aa * S() + r] = line;
-        }
+      const Block b = prob_block(what, S(), cols, line, true);
+      write_rows(what, w, range(a, A()), range(-1, S()), cols, b, kWholeMatrix, line);
       return;
     }
     ++pos_;
     const int r = element(row_kind, next_token(kKindName[row_kind]));
     if (at_end() || peek().text != ":") {  // one row
-      const auto m = prob_block(what, 1, cols, line, false);
-      for (int aa : range(a, A()))
-        for (int rr : range(r, S())) {
-          std::copy(m.begin(), m.end(), table.begin() + static_cast<long>((aa * S() + rr) * cols));
-          row_line[aa * S() + rr] = line;
-        }
+      const Block b = prob_block(what, 1, cols, line, false);
+      write_rows(what, w, range(a, A()), range(r, S()), cols, b, 0, line);
       return;
     }
     ++pos_;
@@ -378,15 +492,24 @@ class Parser {
     if (ops.size() != 1)
       fail(line, std::string(what) + ": want one probability after the entry, got " + std::to_string(ops.size()));
     const double p = probability(ops[0]);
-    for (int aa : range(a, A()))
-      for (int rr : range(r, S())) {
-        for (int cc : range(c, cols)) table[(aa * S() + rr) * cols + cc] = p;
-        row_line[aa * S() + rr] = line;
+    if (c < 0) {  // every column: the same as a row write
+      Block b;
+      b.values.assign(cols, p);
+      write_rows(what, w, range(a, A()), range(r, S()), cols, b, 0, line);
+      return;
+    }
+    const std::vector<int> actions = range(a, A()), rows = range(r, S());
+    reserve_writes(what, w, actions.size(), rows.size(), line);
+    for (int aa : actions)
+      for (int rr : rows) {
+        const std::size_t row = static_cast<std::size_t>(aa) * S() + static_cast<std::size_t>(rr);
+        w.log.push_back({static_cast<std::uint32_t>(row), c, p});
+        w.line[row] = line;
       }
   }
 
-  void transition(int line) { matrix_entry("T", kState, kState, T_, T_line_, line); }
-  void observation(int line) { matrix_entry("O", kState, kObs, O_, O_line_, line); }
+  void transition(int line) { matrix_entry("T", kState, kState, T_, line); }
+  void observation(int line) { matrix_entry("O", kState, kObs, O_, line); }
 
   void reward(int line) {
     const int a = element(kAction, next_token("action"));
@@ -416,43 +539,77 @@ class Parser {
     R_.push_back({a, s, n, o, number(ops[0])});
   }
 
-  void check_rows(const char* what, const std::vector<double>& table, const std::vector<int>& row_line,
-                  std::size_t cols, const char* row_kind) const {
-    for (std::size_t a = 0; a < A(); ++a)
-      for (std::size_t r = 0; r < S(); ++r) {
+  void note(int family, const std::string& first) {
+    if (renormalized_[family]++ == 0) first_renormalized_[family] = first;
+  }
+
+  // The final rows of one family: per action, the last write of each
+  // (row, column) after the row's last reset, zeros dropped, columns sorted.
+  // Rows whose sum is within kSumTolerance of 1 are renormalized (the
+  // Cassandra reference parser accepts 1e-5); further off is an error at the
+  // line of the row's last write.
+  std::vector<SparseRows> build_rows(const char* what, WriteLog& w, int family) {
+    const std::size_t n_rows = A() * S();
+    // Counting sort of the log by row, keeping file order within a row.
+    std::vector<std::uint32_t> first(n_rows + 1, 0);
+    for (const Write& e : w.log) ++first[e.row + 1];
+    for (std::size_t r = 0; r < n_rows; ++r) first[r + 1] += first[r];
+    std::vector<std::uint32_t> order(w.log.size());
+    {
+      std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+      for (std::size_t i = 0; i < w.log.size(); ++i) order[next[w.log[i].row]++] = static_cast<std::uint32_t>(i);
+    }
+    std::vector<SparseRows> out(A());
+    std::vector<std::pair<std::int32_t, std::uint32_t>> cols;  // (column, log index)
+    for (std::size_t a = 0; a < A(); ++a) {
+      SparseRows& m = out[a];
+      m.row_start.reserve(S() + 1);
+      m.row_start.push_back(0);
+      for (std::size_t s = 0; s < S(); ++s) {
+        const std::size_t row = a * S() + s;
+        cols.clear();
+        for (std::uint32_t k = first[row]; k < first[row + 1]; ++k)
+          if (order[k] >= w.reset[row]) cols.emplace_back(w.log[order[k]].col, order[k]);
+        std::sort(cols.begin(), cols.end());
+        const std::size_t begin = m.entries.size();
         double sum = 0;
-        for (std::size_t c = 0; c < cols; ++c) sum += table[(a * S() + r) * cols + c];
-        if (std::abs(sum - 1) <= 1e-9) continue;
-        const int line = row_line[a * S() + r];
-        const std::string where = std::string(what) + ": action " + std::to_string(a) + " (" +
-                                  names_[kAction][a] + "), " + row_kind + " " + std::to_string(r) +
-                                  " (" + names_[kState][r] + ")";
-        if (line == 0) fail(eof_line_, where + ": row never given");
-        fail(line, where + ": row sums to " + short_num(sum) + " (want 1)");
+        for (std::size_t k = 0; k < cols.size(); ++k) {
+          if (k + 1 < cols.size() && cols[k + 1].first == cols[k].first) continue;  // a later write wins
+          const double p = w.log[cols[k].second].p;
+          if (p == 0) continue;
+          m.entries.push_back({cols[k].first, p});
+          sum += p;
+        }
+        if (std::abs(sum - 1) > 1e-9) {
+          const int line = w.line[row];
+          const std::string where = std::string(what) + ": action " + std::to_string(a) + " (" +
+                                    names_[kAction][a] + "), state " + std::to_string(s) + " (" +
+                                    names_[kState][s] + ")";
+          if (line == 0) fail(eof_line_, where + ": row never given");
+          if (std::abs(sum - 1) > kSumTolerance)
+            fail(line, where + ": row sums to " + short_num(sum) + " (want 1 within " + short_num(kSumTolerance) + ")");
+          for (std::size_t k = begin; k < m.entries.size(); ++k) m.entries[k].p /= sum;
+          note(family, name_ + ":" + std::to_string(line) + ": " + where + ": row sums to " + short_num(sum));
+        }
+        if (m.entries.size() > static_cast<std::size_t>(INT32_MAX)) fail(w.line[row], "too many entries");
+        m.row_start.push_back(static_cast<std::int32_t>(m.entries.size()));
       }
+    }
+    w.log.clear();
+    w.log.shrink_to_fit();
+    return out;
   }
 
   Pomdp finish() {
     need_preamble(eof_line_);
-    check_rows("T", T_, T_line_, S(), "state");
-    check_rows("O", O_, O_line_, O(), "state");
     Pomdp m;
+    m.T = build_rows("T", T_, 0);
+    m.Z = build_rows("O", O_, 1);
     m.state_names = names_[kState];
     m.action_names = names_[kAction];
     m.observation_names = names_[kObs];
     m.discount = discount_;
     m.start = start_;
-    for (std::size_t a = 0; a < A(); ++a) {
-      std::vector<std::vector<double>> t(S()), z(S());
-      for (std::size_t s = 0; s < S(); ++s) {
-        t[s].assign(T_.begin() + static_cast<long>((a * S() + s) * S()),
-                    T_.begin() + static_cast<long>((a * S() + s + 1) * S()));
-        z[s].assign(O_.begin() + static_cast<long>((a * S() + s) * O()),
-                    O_.begin() + static_cast<long>((a * S() + s + 1) * O()));
-      }
-      m.T.push_back(SparseRows::from_dense(t));
-      m.Z.push_back(SparseRows::from_dense(z));
-    }
     m.R = expected_rewards(m);
     if (cost_)
       for (double& r : m.R) r = -r;
@@ -461,41 +618,85 @@ class Parser {
     } catch (const std::exception& e) {
       fail(eof_line_, e.what());
     }
+    if (notes_) {
+      static constexpr const char* kWhat[3] = {"T rows", "O rows", "start"};
+      for (int f = 0; f < 3; ++f)
+        if (renormalized_[f] > 0)
+          notes_->push_back(first_renormalized_[f] + "; renormalized" +
+                            (f < 2 ? " (" + std::to_string(renormalized_[f]) + " " + kWhat[f] + " in all)"
+                                   : std::string()));
+    }
     return m;
   }
 
   // R(s,a) = Σ_{s'} T Σ_o Z R(s,a,s',o), where R(s,a,s',o) is the last entry
-  // matching it (0 when none). Entries are bucketed per (a,s) in file order.
+  // matching it (0 when none). Entries are grouped by how they name (a, s) so
+  // that memory stays proportional to the entries; per (a, s) the matching
+  // entries are merged in file order, and per (s', o) of the row's support the
+  // last matching entry is found through maps keyed by (s', o), s' and o.
   std::vector<double> expected_rewards(const Pomdp& m) const {
-    std::vector<std::vector<int>> bucket(A() * S());
-    for (std::size_t i = 0; i < R_.size(); ++i)
-      for (int a : range(R_[i].a, A()))
-        for (int s : range(R_[i].s, S())) bucket[a * S() + s].push_back(static_cast<int>(i));
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> exact;  // a*S+s
+    std::vector<std::vector<std::uint32_t>> by_a(A()), by_s(S());
+    std::vector<std::uint32_t> any;
+    for (std::size_t i = 0; i < R_.size(); ++i) {
+      const REntry& e = R_[i];
+      const auto k = static_cast<std::uint32_t>(i);
+      if (e.a >= 0 && e.s >= 0) exact[static_cast<std::uint64_t>(e.a) * S() + static_cast<std::uint64_t>(e.s)].push_back(k);
+      else if (e.a >= 0) by_a[static_cast<std::size_t>(e.a)].push_back(k);
+      else if (e.s >= 0) by_s[static_cast<std::size_t>(e.s)].push_back(k);
+      else any.push_back(k);
+    }
     std::vector<double> out(S() * A(), 0.0);
-    std::vector<double> dense;
+    std::vector<std::uint32_t> b;
+    std::unordered_map<std::uint64_t, std::uint32_t> at_no, at_n, at_o;  // last entry index + 1
+    static const std::vector<std::uint32_t> kNone;
     for (std::size_t a = 0; a < A(); ++a)
       for (std::size_t s = 0; s < S(); ++s) {
-        const auto& b = bucket[a * S() + s];
-        if (b.empty()) continue;
+        const auto it = exact.find(static_cast<std::uint64_t>(a) * S() + s);
+        const auto& e1 = it == exact.end() ? kNone : it->second;
+        const auto& e2 = by_a[a];
+        const auto& e3 = by_s[s];
+        if (e1.empty() && e2.empty() && e3.empty() && any.empty()) continue;
+        b.clear();
+        b.insert(b.end(), e1.begin(), e1.end());
+        b.insert(b.end(), e2.begin(), e2.end());
+        b.insert(b.end(), e3.begin(), e3.end());
+        b.insert(b.end(), any.begin(), any.end());
+        std::sort(b.begin(), b.end());
         // The last entry covering every (s',o) makes all earlier ones irrelevant.
-        std::size_t first = 0;
+        std::size_t from = 0;
         for (std::size_t k = b.size(); k-- > 0;)
-          if (R_[b[k]].n < 0 && R_[b[k]].o < 0) { first = k; break; }
-        if (first + 1 == b.size() && R_[b[first]].n < 0 && R_[b[first]].o < 0) {
-          out[s * A() + a] = R_[b[first]].value;  // T and Z rows sum to 1
+          if (R_[b[k]].n < 0 && R_[b[k]].o < 0) { from = k; break; }
+        if (from + 1 == b.size() && R_[b[from]].n < 0 && R_[b[from]].o < 0) {
+          out[s * A() + a] = R_[b[from]].value;  // T and Z rows sum to 1
           continue;
         }
-        dense.assign(S() * O(), 0.0);
-        for (std::size_t k = first; k < b.size(); ++k) {
+        std::uint32_t all = 0;  // index + 1 of the covering entry, 0 = none
+        at_no.clear();
+        at_n.clear();
+        at_o.clear();
+        for (std::size_t k = from; k < b.size(); ++k) {
           const REntry& e = R_[b[k]];
-          for (int n : range(e.n, S()))
-            for (int o : range(e.o, O())) dense[n * O() + o] = e.value;
+          const std::uint32_t v = b[k] + 1;
+          if (e.n < 0 && e.o < 0) all = v;
+          else if (e.o < 0) at_n[static_cast<std::uint64_t>(e.n)] = v;
+          else if (e.n < 0) at_o[static_cast<std::uint64_t>(e.o)] = v;
+          else at_no[static_cast<std::uint64_t>(e.n) * O() + static_cast<std::uint64_t>(e.o)] = v;
         }
+        auto last = [](const std::unordered_map<std::uint64_t, std::uint32_t>& mp, std::uint64_t key) {
+          const auto f = mp.find(key);
+          return f == mp.end() ? 0u : f->second;
+        };
         double r = 0;
         for (const auto& t : m.T[a].row(s)) {
+          const auto n = static_cast<std::uint64_t>(t.col);
+          const std::uint32_t best_n = std::max(all, last(at_n, n));
           double inner = 0;
-          for (const auto& z : m.Z[a].row(static_cast<std::size_t>(t.col)))
-            inner += z.p * dense[static_cast<std::size_t>(t.col) * O() + static_cast<std::size_t>(z.col)];
+          for (const auto& z : m.Z[a].row(static_cast<std::size_t>(t.col))) {
+            const auto o = static_cast<std::uint64_t>(z.col);
+            const std::uint32_t best = std::max({best_n, last(at_o, o), last(at_no, n * O() + o)});
+            if (best != 0) inner += z.p * R_[best - 1].value;
+          }
           r += t.p * inner;
         }
         out[s * A() + a] = r;
@@ -549,16 +750,16 @@ void matrix_lines(std::ostream& out, const char* key, const std::vector<SparseRo
 
 }  // namespace
 
-Pomdp parse_pomdp(const std::string& text, const std::string& source_name) {
-  return Parser(text, source_name).run();
+Pomdp parse_pomdp(const std::string& text, const std::string& source_name, std::vector<std::string>* notes) {
+  return Parser(text, source_name, notes).run();
 }
 
-Pomdp read_pomdp_file(const std::string& path) {
+Pomdp read_pomdp_file(const std::string& path, std::vector<std::string>* notes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open for reading");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_pomdp(ss.str(), path);
+  return parse_pomdp(ss.str(), path, notes);
 }
 
 std::string pomdp_to_text(const Pomdp& p) {

@@ -14,15 +14,32 @@
 // a comment. Rewards that depend on s' or o are reduced to the expected
 // R(s,a) = Σ_{s'} T(s'|s,a) Σ_o Z(o|s',a) R(s,a,s',o).
 #pragma once
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "planner/pomdp.h"
 
 namespace efsim::planner {
 
+// Limits of the reader, each refused as "NAME:LINE: ..." before the memory is
+// taken. Memory while reading is about 16 bytes per probability written plus
+// 40 bytes per (state, action) row, so at the limits a file needs < 1 GB.
+inline constexpr std::size_t kPomdpMaxElements = 1'000'000;  // states, actions, observations each
+inline constexpr std::size_t kPomdpMaxRows = 4'000'000;      // |S|·|A|
+inline constexpr std::size_t kPomdpMaxWrites = 10'000'000;   // probabilities written to T, and to O (wildcards expanded)
+// T rows, O rows and the start belief may sum to 1 within this (the Cassandra
+// reference parser of pomdp-solve and SARSOP uses EPSILON 1e-5); they are then
+// renormalized, and further off is an error.
+inline constexpr double kPomdpSumTolerance = 1e-5;
+
 // Parses and validates. Every error is std::runtime_error "NAME:LINE: message".
-Pomdp parse_pomdp(const std::string& text, const std::string& source_name);
-Pomdp read_pomdp_file(const std::string& path);
+// When `notes` is given, renormalized sums are reported there, one line per
+// family: "NAME:LINE: T: action 0 (a), state 3 (s): row sums to 0.9999995;
+// renormalized (12 T rows in all)".
+Pomdp parse_pomdp(const std::string& text, const std::string& source_name,
+                  std::vector<std::string>* notes = nullptr);
+Pomdp read_pomdp_file(const std::string& path, std::vector<std::string>* notes = nullptr);
 
 // The .pomdp text of a (valid) Pomdp: names, discount, `values: reward`,
 // start if given, T and Z as single entries (sparse rows) or whole rows

@@ -128,6 +128,7 @@ void write_png(const std::filesystem::path& path, const Image& image, bool fast)
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
   if (fast) png.flags |= PNG_IMAGE_FLAG_FAST;
+  planner::refuse_directory(path);
   const auto tmp = planner::temporary_sibling(path);
   const int ok = png_image_write_to_file(&png, tmp.c_str(), 0, image.rgba.data(),
                                          image.width * 4, nullptr);
@@ -138,7 +139,7 @@ void write_png(const std::filesystem::path& path, const Image& image, bool fast)
     std::filesystem::remove(tmp, ec);
     throw std::runtime_error(path.string() + ": cannot write PNG: " + msg);
   }
-  std::filesystem::rename(tmp, path);
+  planner::move_into_place(tmp, path);
 }
 
 Image read_png(const std::filesystem::path& path) {

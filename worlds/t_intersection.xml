@@ -83,7 +83,7 @@
               reaction_delay_s="1.0" accel_exponent="4"/>
   </environments>
 
-  <traffic radius_m="100" rival_length_m="4.5" rival_width_m="1.8" rival_height_m="1.5"
+  <traffic rival_length_m="4.5" rival_width_m="1.8" rival_height_m="1.5"
            spawn_clearance_m="3" spawn_attempts="200" lookahead_m="80"
            yield_ego_speed_mps="0"/>
 

@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -21,6 +23,16 @@ using agents::Scenario;
 using sim::Vec2;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Physical ranges (issue 10: unbounded values exhausted the machine). Every
+// coordinate lies within 10 km of the origin; yaw is in radians; the episode
+// and perception limits below also bound the derived sizes.
+constexpr double kMaxCoord = 1e4;                  // m
+constexpr double kMaxYaw = 2 * std::numbers::pi;   // rad
+constexpr double kMinDt = 1e-3, kMaxDt = 1.0;      // s: <episode dt_s>
+constexpr double kMaxSteps = 1e6;                  // max_time_s / dt_s
+constexpr double kMinSpacing = 0.05;               // m: <perception sample_spacing_m>, <routes arc_step>
+constexpr double kMaxSamplePoints = 1e5;           // through-lane length / sample_spacing_m
 
 // One element being read: remembers which attributes were consumed so that
 // finish() can reject the unknown ones.
@@ -69,16 +81,23 @@ class Elem {
       return def;
     }
     const double x = parse_number(v, name);
+    unit_.clear();
+    if (std::string(name) == "yaw") unit_ = " (radians)";
     if ((lo_open ? !(x > lo) : x < lo) || x > hi) {
       std::ostringstream msg;
+      // Signed quantities (lo 0) say the sign, or the upper limit when that is
+      // what was crossed; other ranges are given whole.
+      const std::string at = tag() + " attribute '" + name + "': must be ";
       if (lo == 0 && hi == 1)
-        msg << tag() << " attribute '" << name << "': must be a probability in [0,1], got " << v;
-      else if (hi == kInf && lo_open)
-        msg << tag() << " attribute '" << name << "': must be > " << lo << ", got " << v;
-      else if (hi == kInf)
-        msg << tag() << " attribute '" << name << "': must be >= " << lo << ", got " << v;
+        msg << at << "a probability in [0,1], got " << v;
+      else if (lo == 0 && x > hi)
+        msg << at << "<= " << hi << unit_ << ", got " << v;
+      else if (lo == 0 || hi == kInf)
+        msg << at << (lo_open ? "> " : ">= ") << lo << unit_ << ", got " << v;
+      else if (lo == -kInf)
+        msg << at << "<= " << hi << unit_ << ", got " << v;
       else
-        msg << tag() << " attribute '" << name << "': must be in [" << lo << "," << hi << "], got " << v;
+        msg << at << "in " << (lo_open ? "(" : "[") << lo << "," << hi << "]" << unit_ << ", got " << v;
       fail(msg.str());
     }
     return x;
@@ -89,10 +108,11 @@ class Elem {
     if (x != std::floor(x)) fail(tag() + " attribute '" + name + "': must be an integer, got " + e_->Attribute(name));
     return static_cast<int>(x);
   }
-  double length(const char* name, double def, bool required = false) {  // > 0
-    return num(name, def, 0, kInf, true, required);
+  double length(const char* name, double def, double hi, bool required = false) {  // in (0, hi]
+    return num(name, def, 0, hi, true, required);
   }
-  double nonneg(const char* name, double def) { return num(name, def, 0, kInf); }
+  double nonneg(const char* name, double def, double hi) { return num(name, def, 0, hi); }  // in [0, hi]
+  double coord(const char* name) { return num(name, 0, -kMaxCoord, kMaxCoord, false, true); }
   double prob(const char* name, double def) { return num(name, def, 0, 1); }
 
   bool flag(const char* name, bool def) {
@@ -110,7 +130,10 @@ class Elem {
     while (in >> tok) {
       const auto comma = tok.find(',');
       if (comma == std::string::npos) fail(tag() + " attribute '" + name + "': want 'x,y x,y ...', got '" + tok + "'");
-      out.push_back({parse_number(tok.substr(0, comma), name), parse_number(tok.substr(comma + 1), name)});
+      const Vec2 q{parse_number(tok.substr(0, comma), name), parse_number(tok.substr(comma + 1), name)};
+      if (std::abs(q.x) > kMaxCoord || std::abs(q.y) > kMaxCoord)
+        fail(tag() + " attribute '" + name + "': coordinates must be in [-10000,10000] m, got '" + tok + "'");
+      out.push_back(q);
     }
     const bool distinct = std::any_of(out.begin(), out.end(), [&](const Vec2& q) { return !(q == out[0]); });
     if (out.size() < 2 || !distinct)
@@ -145,14 +168,15 @@ class Elem {
   const tinyxml2::XMLElement* e_;
   const std::string& file_;
   std::set<std::string> used_;
+  std::string unit_;  // said after a range, e.g. " (radians)"
 };
 
 sim::OrientedBox read_box(Elem& e) {
   sim::OrientedBox b;
-  b.pose.p = {e.num("x", 0, -kInf, kInf, false, true), e.num("y", 0, -kInf, kInf, false, true)};
-  b.pose.yaw = e.num("yaw", 0);
-  b.length = e.length("length", 0, true);
-  b.width = e.length("width", 0, true);
+  b.pose.p = {e.coord("x"), e.coord("y")};
+  b.pose.yaw = e.num("yaw", 0, -kMaxYaw, kMaxYaw);
+  b.length = e.length("length", 0, 1000, true);
+  b.width = e.length("width", 0, 1000, true);
   return b;
 }
 
@@ -161,12 +185,12 @@ sim::OrientedBox read_box(Elem& e) {
 agents::RouteDesc read_route(Elem& e, const std::string& file, double arc_step) {
   agents::RouteDesc r;
   r.id = e.text("id", "", true);
-  r.width = e.length("width", r.width);  // RouteDesc's documented default (2.8)
+  r.width = e.length("width", r.width, 1000);  // RouteDesc's documented default (2.8)
   for (const auto* c : e.children({"point", "arc"})) {
     Elem p(c, file);
-    const Vec2 q{p.num("x", 0, -kInf, kInf, false, true), p.num("y", 0, -kInf, kInf, false, true)};
+    const Vec2 q{p.coord("x"), p.coord("y")};
     if (std::string(c->Name()) == "arc") {
-      const Vec2 ctr{p.num("cx", 0, -kInf, kInf, false, true), p.num("cy", 0, -kInf, kInf, false, true)};
+      const Vec2 ctr{p.coord("cx"), p.coord("cy")};
       if (r.points.empty()) p.fail("<arc> needs a <point> before it");
       const Vec2 a = r.points.back();
       const double ra = (a - ctr).norm(), rb = (q - ctr).norm();
@@ -194,16 +218,16 @@ agents::RouteDesc read_route(Elem& e, const std::string& file, double arc_step) 
 
 void read_behavior(Elem& e, agents::BehaviorPreset& b) {
   b.name = e.text("name", "", true);
-  b.speed_min_kmh = e.length("speed_min_kmh", b.speed_min_kmh);
-  b.speed_max_kmh = e.length("speed_max_kmh", b.speed_max_kmh);
+  b.speed_min_kmh = e.length("speed_min_kmh", b.speed_min_kmh, 300);
+  b.speed_max_kmh = e.length("speed_max_kmh", b.speed_max_kmh, 300);
   if (b.speed_max_kmh < b.speed_min_kmh) e.fail(e.tag() + " attribute 'speed_max_kmh': must be >= speed_min_kmh");
-  b.headway_s = e.nonneg("headway_s", b.headway_s);
-  b.min_gap_m = e.nonneg("min_gap_m", b.min_gap_m);
-  b.accel_mps2 = e.length("accel_mps2", b.accel_mps2);
-  b.comfortable_braking_mps2 = e.length("comfortable_braking_mps2", b.comfortable_braking_mps2);
-  b.max_braking_mps2 = e.length("max_braking_mps2", b.max_braking_mps2);
-  b.reaction_delay_s = e.nonneg("reaction_delay_s", b.reaction_delay_s);
-  b.accel_exponent = e.length("accel_exponent", b.accel_exponent);
+  b.headway_s = e.nonneg("headway_s", b.headway_s, 60);
+  b.min_gap_m = e.nonneg("min_gap_m", b.min_gap_m, 100);
+  b.accel_mps2 = e.length("accel_mps2", b.accel_mps2, 20);
+  b.comfortable_braking_mps2 = e.length("comfortable_braking_mps2", b.comfortable_braking_mps2, 20);
+  b.max_braking_mps2 = e.length("max_braking_mps2", b.max_braking_mps2, 20);
+  b.reaction_delay_s = e.nonneg("reaction_delay_s", b.reaction_delay_s, 10);
+  b.accel_exponent = e.length("accel_exponent", b.accel_exponent, 20);
 }
 
 void read_world(Elem& root, const std::string& file, Scenario& sc) {
@@ -212,17 +236,32 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
   root.finish(false);
   sc.visibilities.clear();
   bool have_junction = false, have_stop = false;
+  // Elements that may appear once, and names that must be unique per kind
+  // (issue 10: a second one silently replaced or added to the first).
+  std::map<std::string, int> first_line;
+  std::map<std::string, std::map<std::string, int>> names;  // kind -> name -> line
+  auto unique_name = [&](const Elem& x, const std::string& kind, const std::string& name) {
+    const auto [it, fresh] = names[kind].emplace(name, x.xml()->GetLineNum());
+    if (!fresh)
+      x.fail(x.tag() + ": duplicate " + kind + " '" + name + "' (first at line " + std::to_string(it->second) + ")");
+  };
+  std::vector<std::pair<std::string, int>> occluder_visibilities;  // checked once all are declared
   for (const auto* c : root.children({"lanes", "junction", "stop_line", "routes", "occluders", "environments",
                                       "traffic", "perception", "ego", "episode", "modia"})) {
     Elem e(c, file);
     const std::string n = c->Name();
+    if (n != "occluders") {
+      const auto [it, fresh] = first_line.emplace(n, c->GetLineNum());
+      if (!fresh) e.fail("second " + e.tag() + " (the first is at line " + std::to_string(it->second) + ")");
+    }
     if (n == "lanes") {
       e.finish(false);
       for (const auto* l : e.children({"lane"})) {
         Elem le(l, file);
         agents::LaneDesc lane;
         lane.id = le.text("id", "", true);
-        lane.width = le.length("width", lane.width);
+        unique_name(le, "lane id", lane.id);
+        lane.width = le.length("width", lane.width, 1000);
         lane.through = le.flag("through", false);
         lane.centerline = le.points("points");
         le.finish();
@@ -233,19 +272,20 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       e.finish();
       have_junction = true;
     } else if (n == "stop_line") {
-      sc.stop_line_a = {e.num("x1", 0, -kInf, kInf, false, true), e.num("y1", 0, -kInf, kInf, false, true)};
-      sc.stop_line_b = {e.num("x2", 0, -kInf, kInf, false, true), e.num("y2", 0, -kInf, kInf, false, true)};
+      sc.stop_line_a = {e.coord("x1"), e.coord("y1")};
+      sc.stop_line_b = {e.coord("x2"), e.coord("y2")};
       if ((sc.stop_line_a - sc.stop_line_b).norm() <= 0) e.fail("<stop_line>: zero length");
       e.finish();
       have_stop = true;
     } else if (n == "routes") {
-      const double arc_step = e.length("arc_step", 0.5);
+      const double arc_step = e.num("arc_step", 0.5, kMinSpacing, 100);
       e.finish(false);
       for (const auto* r : e.children({"route"})) {
         Elem re(r, file);
         const std::string role = re.text("role", "rival");
         if (role != "ego" && role != "rival") re.fail("<route> attribute 'role': want ego or rival, got '" + role + "'");
         const double weight = re.prob("weight", 1.0);
+        unique_name(re, "route id", re.text("id", "", true));
         auto route = read_route(re, file, arc_step);
         route.weight = weight;
         re.finish(false);
@@ -253,13 +293,14 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       }
     } else if (n == "occluders") {
       const std::string vis = e.text("visibility", "no");
+      occluder_visibilities.emplace_back(vis, c->GetLineNum());
       e.finish(false);
       for (const auto* o : e.children({"building", "parked_car"})) {
         Elem oe(o, file);
         agents::OccluderDesc d;
         d.role = std::string(o->Name()) == "building" ? sim::BodyRole::building : sim::BodyRole::parked_car;
         d.box = read_box(oe);
-        d.height = oe.length("height", d.role == sim::BodyRole::building ? 10.0 : 1.5);
+        d.height = oe.length("height", d.role == sim::BodyRole::building ? 10.0 : 1.5, 1000);
         d.visibility = vis;
         oe.finish();
         sc.occluders.push_back(d);
@@ -271,87 +312,95 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         const std::string xn = x->Name();
         if (xn == "visibility") {
           sc.visibilities.push_back(xe.text("name", "", true));
+          unique_name(xe, "visibility", sc.visibilities.back());
         } else if (xn == "density") {
           agents::DensityPreset d;
           d.name = xe.text("name", "", true);
+          unique_name(xe, "density", d.name);
           d.vehicles = xe.integer("vehicles", 5, 0, 1000, true);
           sc.densities.push_back(d);
         } else {
           agents::BehaviorPreset b;
           read_behavior(xe, b);
+          unique_name(xe, "behavior", b.name);
           sc.behaviors.push_back(b);
         }
         xe.finish();
       }
     } else if (n == "traffic") {
       auto& t = sc.traffic;
-      t.radius_m = e.length("radius_m", t.radius_m);
-      t.rival_length_m = e.length("rival_length_m", t.rival_length_m);
-      t.rival_width_m = e.length("rival_width_m", t.rival_width_m);
-      t.rival_height_m = e.length("rival_height_m", t.rival_height_m);
-      t.spawn_clearance_m = e.nonneg("spawn_clearance_m", t.spawn_clearance_m);
+      t.rival_length_m = e.length("rival_length_m", t.rival_length_m, 30);
+      t.rival_width_m = e.length("rival_width_m", t.rival_width_m, 10);
+      t.rival_height_m = e.length("rival_height_m", t.rival_height_m, 10);
+      t.spawn_clearance_m = e.nonneg("spawn_clearance_m", t.spawn_clearance_m, 100);
       t.spawn_attempts = e.integer("spawn_attempts", t.spawn_attempts, 1, 1e6);
-      t.lookahead_m = e.length("lookahead_m", t.lookahead_m);
-      t.yield_ego_speed_mps = e.nonneg("yield_ego_speed_mps", t.yield_ego_speed_mps);
+      t.lookahead_m = e.length("lookahead_m", t.lookahead_m, 1000);
+      t.yield_ego_speed_mps = e.nonneg("yield_ego_speed_mps", t.yield_ego_speed_mps, 100);
       e.finish();
     } else if (n == "perception") {
       auto& p = sc.perception;
-      p.at_distance_m = e.nonneg("at_distance_m", p.at_distance_m);
-      p.ego_at_distance_m = e.nonneg("ego_at_distance_m", p.ego_at_distance_m);
-      p.blocking_width_m = e.length("blocking_width_m", p.blocking_width_m);
-      p.blocking_length_m = e.length("blocking_length_m", p.blocking_length_m);
-      p.blocking_speed_gain_s = e.nonneg("blocking_speed_gain_s", p.blocking_speed_gain_s);
-      p.cautious_max_kmh = e.nonneg("cautious_max_kmh", p.cautious_max_kmh);
-      p.aggressive_min_kmh = e.nonneg("aggressive_min_kmh", p.aggressive_min_kmh);
+      p.at_distance_m = e.nonneg("at_distance_m", p.at_distance_m, 1000);
+      p.ego_at_distance_m = e.nonneg("ego_at_distance_m", p.ego_at_distance_m, 100);
+      p.blocking_width_m = e.length("blocking_width_m", p.blocking_width_m, 100);
+      p.blocking_length_m = e.length("blocking_length_m", p.blocking_length_m, 100);
+      p.blocking_speed_gain_s = e.nonneg("blocking_speed_gain_s", p.blocking_speed_gain_s, 60);
+      p.cautious_max_kmh = e.nonneg("cautious_max_kmh", p.cautious_max_kmh, 300);
+      p.aggressive_min_kmh = e.nonneg("aggressive_min_kmh", p.aggressive_min_kmh, 300);
       if (p.aggressive_min_kmh < p.cautious_max_kmh)
         e.fail("<perception> attribute 'aggressive_min_kmh': must be >= cautious_max_kmh");
       p.visibility_threshold = e.prob("visibility_threshold", p.visibility_threshold);
-      p.sensor_range_m = e.length("sensor_range_m", p.sensor_range_m);
-      p.sample_spacing_m = e.length("sample_spacing_m", p.sample_spacing_m);
-      p.sample_range_m = e.length("sample_range_m", p.sample_range_m);
-      p.eye_forward_m = e.num("eye_forward_m", p.eye_forward_m);
-      p.eye_left_m = e.num("eye_left_m", p.eye_left_m);
-      p.eye_height_m = e.length("eye_height_m", p.eye_height_m);
-      p.position_noise_m = e.nonneg("position_noise_m", p.position_noise_m);
-      p.speed_noise_mps = e.nonneg("speed_noise_mps", p.speed_noise_mps);
+      p.sensor_range_m = e.length("sensor_range_m", p.sensor_range_m, 1000);
+      p.sample_spacing_m = e.num("sample_spacing_m", p.sample_spacing_m, kMinSpacing, 100);
+      p.sample_range_m = e.length("sample_range_m", p.sample_range_m, 1000);
+      p.eye_forward_m = e.num("eye_forward_m", p.eye_forward_m, -10, 10);
+      p.eye_left_m = e.num("eye_left_m", p.eye_left_m, -10, 10);
+      p.eye_height_m = e.length("eye_height_m", p.eye_height_m, 10);
+      p.position_noise_m = e.nonneg("position_noise_m", p.position_noise_m, 100);
+      p.speed_noise_mps = e.nonneg("speed_noise_mps", p.speed_noise_mps, 100);
       e.finish();
     } else if (n == "ego") {
       auto& g = sc.ego;
       g.route = e.text("route", g.route);
-      g.start_before_line_m = e.nonneg("start_before_line_m", g.start_before_line_m);
-      g.start_speed_kmh = e.nonneg("start_speed_kmh", g.start_speed_kmh);
-      g.go_speed_kmh = e.length("go_speed_kmh", g.go_speed_kmh);
-      g.creep_speed_kmh = e.length("creep_speed_kmh", g.creep_speed_kmh);
-      g.approach_braking_mps2 = e.length("approach_braking_mps2", g.approach_braking_mps2);
-      g.speed_gain = e.length("speed_gain", g.speed_gain);
-      g.stopped_speed_mps = e.length("stopped_speed_mps", g.stopped_speed_mps);
-      g.stop_line_window_m = e.length("stop_line_window_m", g.stop_line_window_m);
-      g.length_m = e.length("length_m", g.length_m);
-      g.width_m = e.length("width_m", g.width_m);
-      g.height_m = e.length("height_m", g.height_m);
-      g.wheelbase_m = e.length("wheelbase_m", g.wheelbase_m);
+      g.start_before_line_m = e.nonneg("start_before_line_m", g.start_before_line_m, 1000);
+      g.start_speed_kmh = e.nonneg("start_speed_kmh", g.start_speed_kmh, 300);
+      g.go_speed_kmh = e.length("go_speed_kmh", g.go_speed_kmh, 300);
+      g.creep_speed_kmh = e.length("creep_speed_kmh", g.creep_speed_kmh, 300);
+      g.approach_braking_mps2 = e.length("approach_braking_mps2", g.approach_braking_mps2, 20);
+      g.speed_gain = e.length("speed_gain", g.speed_gain, 100);
+      g.stopped_speed_mps = e.length("stopped_speed_mps", g.stopped_speed_mps, 10);
+      g.stop_line_window_m = e.length("stop_line_window_m", g.stop_line_window_m, 100);
+      g.length_m = e.length("length_m", g.length_m, 30);
+      g.width_m = e.length("width_m", g.width_m, 10);
+      g.height_m = e.length("height_m", g.height_m, 10);
+      g.wheelbase_m = e.length("wheelbase_m", g.wheelbase_m, 20);
       g.max_steer_rad = e.num("max_steer_rad", g.max_steer_rad, 0, 1.5, true);
-      g.max_steer_rate = e.length("max_steer_rate", g.max_steer_rate);
-      g.max_accel_mps2 = e.length("max_accel_mps2", g.max_accel_mps2);
-      g.max_braking_mps2 = e.length("max_braking_mps2", g.max_braking_mps2);
-      g.lookahead_base_m = e.length("lookahead_base_m", g.lookahead_base_m);
-      g.lookahead_gain_s = e.nonneg("lookahead_gain_s", g.lookahead_gain_s);
-      g.follow_headway_s = e.nonneg("follow_headway_s", g.follow_headway_s);
-      g.follow_min_gap_m = e.nonneg("follow_min_gap_m", g.follow_min_gap_m);
-      g.follow_braking_mps2 = e.length("follow_braking_mps2", g.follow_braking_mps2);
+      g.max_steer_rate = e.length("max_steer_rate", g.max_steer_rate, 100);
+      g.max_accel_mps2 = e.length("max_accel_mps2", g.max_accel_mps2, 20);
+      g.max_braking_mps2 = e.length("max_braking_mps2", g.max_braking_mps2, 20);
+      g.lookahead_base_m = e.length("lookahead_base_m", g.lookahead_base_m, 100);
+      g.lookahead_gain_s = e.nonneg("lookahead_gain_s", g.lookahead_gain_s, 60);
+      g.follow_headway_s = e.nonneg("follow_headway_s", g.follow_headway_s, 60);
+      g.follow_min_gap_m = e.nonneg("follow_min_gap_m", g.follow_min_gap_m, 100);
+      g.follow_braking_mps2 = e.length("follow_braking_mps2", g.follow_braking_mps2, 20);
       g.follow_heading_deg = e.num("follow_heading_deg", g.follow_heading_deg, 0, 90);
       e.finish();
     } else if (n == "episode") {
       auto& p = sc.episode;
-      p.dt_s = e.length("dt_s", p.dt_s);
-      p.max_time_s = e.length("max_time_s", p.max_time_s);
-      p.deadlock_speed_mps = e.nonneg("deadlock_speed_mps", p.deadlock_speed_mps);
-      p.deadlock_time_s = e.length("deadlock_time_s", p.deadlock_time_s);
-      p.goal_radius_m = e.length("goal_radius_m", p.goal_radius_m);
+      p.dt_s = e.num("dt_s", p.dt_s, kMinDt, kMaxDt);
+      p.max_time_s = e.length("max_time_s", p.max_time_s, 3600);
+      p.deadlock_speed_mps = e.nonneg("deadlock_speed_mps", p.deadlock_speed_mps, 10);
+      p.deadlock_time_s = e.length("deadlock_time_s", p.deadlock_time_s, 3600);
+      p.goal_radius_m = e.length("goal_radius_m", p.goal_radius_m, 100);
+      if (p.max_time_s / p.dt_s > kMaxSteps) {
+        std::ostringstream msg;
+        msg << "<episode>: max_time_s / dt_s = " << p.max_time_s << " / " << p.dt_s << " = "
+            << p.max_time_s / p.dt_s << " steps, more than the limit of " << kMaxSteps;
+        e.fail(msg.str());
+      }
       e.finish();
     } else if (n == "modia") {
-      sc.modia.drop_after_unseen_s = e.nonneg("drop_after_unseen_s", sc.modia.drop_after_unseen_s);
-      sc.modia.stop_hold_s = e.nonneg("stop_hold_s", sc.modia.stop_hold_s);
+      sc.modia.drop_after_unseen_s = e.nonneg("drop_after_unseen_s", sc.modia.drop_after_unseen_s, 3600);
+      sc.modia.stop_hold_s = e.nonneg("stop_hold_s", sc.modia.stop_hold_s, 3600);
       e.finish();
     }
   }
@@ -361,6 +410,26 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
   if (sc.ego_routes.empty()) throw std::runtime_error(top + "no ego route (<route role=\"ego\">)");
   if (sc.rival_routes.empty()) throw std::runtime_error(top + "no rival route");
   if (sc.visibilities.empty()) sc.visibilities = {"no", "yes"};
+  // Exact names: "No" is not "no" (a case typo meant no occluders at all).
+  for (const auto& [vis, line] : occluder_visibilities)
+    if (std::find(sc.visibilities.begin(), sc.visibilities.end(), vis) == sc.visibilities.end()) {
+      std::string known;
+      for (const auto& v : sc.visibilities) known += (known.empty() ? "" : ", ") + v;
+      throw std::runtime_error(file + ":" + std::to_string(line) + ": <occluders> attribute 'visibility': no visibility '" +
+                               vis + "' (declared: " + known + "; names are case-sensitive)");
+    }
+  // Derived sizes: the sight samples along the through lanes.
+  double through_length = 0;
+  for (const auto& l : sc.lanes)
+    if (l.through)
+      for (std::size_t i = 1; i < l.centerline.size(); ++i) through_length += (l.centerline[i] - l.centerline[i - 1]).norm();
+  if (through_length / sc.perception.sample_spacing_m > kMaxSamplePoints) {
+    std::ostringstream msg;
+    msg << top << "through lanes of " << through_length << " m at <perception sample_spacing_m> "
+        << sc.perception.sample_spacing_m << " give " << through_length / sc.perception.sample_spacing_m
+        << " sample points, more than the limit of " << kMaxSamplePoints;
+    throw std::runtime_error(msg.str());
+  }
   if (sc.densities.empty()) throw std::runtime_error(top + "no <density> preset");
   if (sc.behaviors.empty()) throw std::runtime_error(top + "no <behavior> preset");
   bool ego_ok = false;
@@ -389,6 +458,8 @@ Scenario parse_world(const std::string& xml_text, const std::string& source_name
 }
 
 Scenario load_world(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ":0: is a directory, not a world file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ":0: cannot open world file");
   std::stringstream ss;

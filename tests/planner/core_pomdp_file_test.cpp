@@ -140,10 +140,10 @@ TEST_CASE("core: malformed .pomdp input names the file and line") {
   CHECK(err("T: go : 0 : 0 1\n") == "bad.pomdp:6: unknown action 'go'");
   CHECK(err("start: 0.5 0.25 0.25\n") == "bad.pomdp:6: start: want 2 probabilities, got 3");
   CHECK(err("T: 0 : 0\n0.5 0.4\nT: 0 : 1 : 1 1\n" + okO) ==
-        "bad.pomdp:6: T: action 0 (0), state 0 (0): row sums to 0.9 (want 1)");
+        "bad.pomdp:6: T: action 0 (0), state 0 (0): row sums to 0.9 (want 1 within 1e-05)");
   CHECK(err("T: 0 : 0 : 0 1\n" + okO) == "bad.pomdp:8: T: action 0 (0), state 1 (1): row never given");
   CHECK(err("T: 0 identity\nO: 0 : 1\n0.5 0.6\nO: 0 : 0 : 0 1\n") ==
-        "bad.pomdp:7: O: action 0 (0), state 1 (1): row sums to 1.1 (want 1)");
+        "bad.pomdp:7: O: action 0 (0), state 1 (1): row sums to 1.1 (want 1 within 1e-05)");
   CHECK(err("T: 0 : 0 : 1 0.x\n") == "bad.pomdp:6: bad number '0.x'");
   CHECK(err("T: 0 : 0 : 1 1.5\n") == "bad.pomdp:6: probability 1.5 outside [0,1]");
   CHECK(err("T: 0 identity\n" + okO + "R: 0 : 0 : * : * ten\n") == "bad.pomdp:8: bad number 'ten'");

@@ -1,6 +1,7 @@
 // efsim subcommands of the "debug" group: trace (one episode -> a per-step
 // planner trace, JSON Lines) and explain (a trace -> why the ego did what it
 // did at a time, or one rival's DC over time).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "agents/episode_io.h"
 #include "tools/debug/explain.h"
 #include "tools/debug/trace_run.h"
+#include "planner/atomic_file.h"
 #include "tools/efsim/commands.h"
 
 namespace efsim::cli {
@@ -26,6 +28,7 @@ struct ExplainArgs {
 };
 
 void trace_command(const TraceArgs& a) {
+  planner::refuse_directory(a.out);  // before the episode runs: nothing is left behind
   const auto traced = debug::run_traced(a.run);
   const std::filesystem::path out(a.out);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -47,7 +50,8 @@ void register_debug_commands(CLI::App& app) {
     c->add_option("--env", args->run.env, "Environment VIS-DENSITY-BEHAVIOR, e.g. no-low-normal")
         ->capture_default_str();
     c->add_option("--seed", args->run.seed, "Episode seed (with --env fixes every random number)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(seed_number());
     c->add_option("--model", args->run.model, "Model file (JSON) for MODIA; default: the prior model");
     c->add_option("--policy", args->run.policy, "Ego policy: modia | always-go (ignores rivals, obeys the stop sign)")
         ->capture_default_str();
@@ -65,6 +69,8 @@ void register_debug_commands(CLI::App& app) {
     r->excludes(t);
     c->callback([args, t, r] {
       if (t->count() == 0 && r->count() == 0) throw CLI::RequiredError("--t or --rival");
+      if (t->count() && !(std::isfinite(args->t) && args->t >= 0))
+        throw std::invalid_argument("--t: must be a time in seconds >= 0, got " + t->as<std::string>());
       const auto steps = debug::read_trace(args->trace);
       if (r->count())
         std::cout << debug::explain_rival(steps, args->rival, args->trace);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "planner/atomic_file.h"
 #include "planner/environment.h"
 #include "tools/efsim/commands.h"
 #include "tools/experiment/config.h"
@@ -77,6 +78,10 @@ void run(const Opts& o) {
   if (o.kernel == "fitted") config.kernel = KernelChoice::fitted;
   if (o.kernel == "fixed") config.kernel = KernelChoice::fixed;
   if (o.per_axis) config.per_axis_fit = true;
+  if (o.per_axis && config.kernel != KernelChoice::fitted)
+    throw std::invalid_argument("--per-axis: only with --kernel fitted (or lengthscale=\"fitted\" in the config)");
+  if (!o.holdout.empty()) check_holdouts(config, "--holdout", config_path + ": <evaluation>: attribute 'efforts'");
+  check_world_file(config);
 
   const std::string world_text = read_file(config.world_file);
   auto scenario = std::make_shared<const agents::Scenario>(
@@ -154,6 +159,7 @@ void run_report(const ReportOpts& o) {
   render::ReportOptions rep;
   rep.results = o.results;
   rep.html = o.out.empty() ? fs::path(o.results) / "report.html" : fs::path(o.out);
+  planner::refuse_directory(rep.html);  // before any work: nothing is left behind
   if (!o.world.empty())
     rep.snapshots = snapshots_of(std::make_shared<const agents::Scenario>(worlds::load_world(o.world)));
   rep.snapshot_seed = o.seed;
@@ -176,12 +182,12 @@ void register_experiment_commands(CLI::App& app) {
   cmd->add_option("--config", o->config,
                   "Experiment config (XML); default worlds/table1.xml, the paper's protocol");
   cmd->add_option("--out", o->out, "Results folder")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "Parallel episodes; 0 = every core")->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--jobs", o->jobs, "Parallel episodes; 0 = every core")->capture_default_str()->check(whole_number(0, " (0 = every core)"));
   cmd->add_option("--holdout", o->holdout,
                   "Override the held-out environment: VIS-DENSITY-BEHAVIOR, or 'all' for every training\n"
                   "environment in turn (the 18 by default), each against the other training environments");
   cmd->add_option("--trials", o->trials, "Override the trials per cell (seeds first_seed..first_seed+N-1)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1));
   cmd->add_option("--kernel", o->kernel,
                   "fixed: the gaussian kernel with the config's lengthscale (paper: 1); fitted: also report\n"
                   "the filter with the lengthscale fitted by leave-one-environment-out likelihood")
@@ -202,7 +208,7 @@ void register_experiment_commands(CLI::App& app) {
   rep->add_option("--out", r->out, "The page to write; default RESULTS/report.html");
   rep->add_option("--world", r->world, "World file for the sample-episode snapshots (omit: no snapshots)")
       ->check(CLI::ExistingFile);
-  rep->add_option("--seed", r->seed, "Seed of the sample episode")->capture_default_str();
+  rep->add_option("--seed", r->seed, "Seed of the sample episode")->capture_default_str()->check(seed_number());
   rep->callback([r] { run_report(*r); });
 }
 

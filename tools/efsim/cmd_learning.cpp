@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/atomic_file.h"
 #include "planner/environment.h"
 #include "planner/experience_filter.h"
 #include "planner/history_io.h"
@@ -28,10 +29,16 @@ struct LearnArgs {
 void run_learn(const LearnArgs& a) {
   const std::string env = pl::environment_name(pl::parse_environment(a.env));
   const auto params = a.params.empty() ? pl::StopUncontrolledParams{} : pl::load_params_file(a.params);
-  if (!(a.prior_count > 0)) throw std::invalid_argument("--prior-count: must be > 0");
+  // The range the model file's reader accepts (issue 10: inf was written as null).
+  if (!(a.prior_count > 0) || !(a.prior_count <= 1e12))
+    throw std::invalid_argument("--prior-count: must be a number > 0 and <= 1e12, got " + std::to_string(a.prior_count));
+  pl::refuse_directory(a.out);
   const auto histories = pl::read_histories_dir(a.histories, env);
   pl::TransitionCounts counts;
   const auto sum = pl::count_histories(counts, histories);
+  if (sum.episodes == 0)
+    throw std::runtime_error(a.histories + ": the histories of environment " + env +
+                             " hold no episodes (a file with only its first line?)");
   std::printf("environment %s: %zu episodes, %zu steps, %zu transitions counted (%zu distinct (s,a,s'))\n",
               env.c_str(), sum.episodes, sum.steps, sum.transitions, counts.size());
   pl::save_model(a.out, pl::ModelFile::learned(env, counts, a.prior_count, params));
@@ -57,6 +64,7 @@ void run_filter(const FilterArgs& a) {
   if (a.per_axis && !a.fit) throw std::invalid_argument("--per-axis: only with --fit");
   if (a.fit && opt.method != pl::FilterMethod::gaussian)
     throw std::invalid_argument("--fit: only for --kernel gaussian");
+  pl::refuse_directory(a.out);
   std::vector<pl::ModelFile> sources;
   for (const auto& m : a.models) sources.push_back(pl::load_model(m));
   if (a.fit) {

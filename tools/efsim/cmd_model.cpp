@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "planner/alpha_file.h"
+#include "planner/atomic_file.h"
 #include "planner/model_file.h"
 #include "planner/pomdp_file.h"
 #include "planner/qmdp.h"
@@ -51,6 +52,7 @@ void add_export(CLI::App& group) {
       ->excludes(model);
   cmd->add_option("--out", o->out, "Output .pomdp file (written atomically)")->required();
   cmd->callback([o] {
+    planner::refuse_directory(o->out);
     Pomdp m;
     if (!o->model.empty()) m = planner::load_model_pomdp(o->model);
     else if (!o->params.empty()) m = planner::make_stop_uncontrolled(planner::load_params_file(o->params));
@@ -61,10 +63,21 @@ void add_export(CLI::App& group) {
   });
 }
 
+// Reads a .pomdp; with `verbose`, prints the reader's renormalization notes
+// ("FILE:LINE: ...; renormalized") to stderr.
+Pomdp read_pomdp(const std::string& path, bool verbose) {
+  std::vector<std::string> notes;
+  Pomdp m = planner::read_pomdp_file(path, &notes);
+  if (verbose)
+    for (const auto& n : notes) std::fprintf(stderr, "efsim: %s\n", n.c_str());
+  return m;
+}
+
 void add_solve(CLI::App& group) {
   struct Opts {
     std::string pomdp, out;
     double tolerance = 1e-4;
+    bool verbose = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = group.add_subcommand(
@@ -76,9 +89,11 @@ void add_solve(CLI::App& group) {
   cmd->add_option("--out", o->out, "Output .alpha file (written atomically)")->required();
   cmd->add_option("--tolerance", o->tolerance, "Stop when the max-norm Bellman residual is below this")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
+  cmd->add_flag("--verbose", o->verbose, "Say which sums were within 1e-5 of 1 and renormalized");
   cmd->callback([o] {
-    const Pomdp m = planner::read_pomdp_file(o->pomdp);
+    planner::refuse_directory(o->out);  // before any work: nothing is left behind
+    const Pomdp m = read_pomdp(o->pomdp, o->verbose);
     const planner::QmdpPolicy p = planner::solve_qmdp(m, o->tolerance);
     std::fprintf(stderr, "QMDP: %d iterations, residual %.3g\n", p.iterations, p.residual);
     // Checked before writing: a failed run leaves no output file (SPEC §8).
@@ -91,13 +106,15 @@ void add_solve(CLI::App& group) {
 
 void add_info(CLI::App& group) {
   auto path = std::make_shared<std::string>();
+  auto verbose = std::make_shared<bool>(false);
   CLI::App* cmd = group.add_subcommand(
       "info",
       "Summarize a .pomdp file: sizes, nonzeros of T and Z, discount, and the QMDP action and\n"
       "values at its start belief (uniform when the file gives none).");
   cmd->add_option("--pomdp", *path, "Input .pomdp file")->required()->check(CLI::ExistingFile);
-  cmd->callback([path] {
-    const Pomdp m = planner::read_pomdp_file(*path);
+  cmd->add_flag("--verbose", *verbose, "Say which sums were within 1e-5 of 1 and renormalized");
+  cmd->callback([path, verbose] {
+    const Pomdp m = read_pomdp(*path, *verbose);
     const planner::QmdpPolicy p = planner::solve_qmdp(m);
     std::vector<double> b = m.start;
     if (b.empty()) b.assign(m.num_states(), 1.0 / static_cast<double>(m.num_states()));

@@ -73,10 +73,10 @@ void add_render(CLI::App& app) {
   auto a = std::make_shared<Args>();
   cmd->add_option("--world", a->world, "World file (XML), e.g. worlds/t_intersection.xml")->required()->check(CLI::ExistingFile);
   cmd->add_option("--env", a->env, "Environment VIS-DENSITY-BEHAVIOR, e.g. no-low-normal")->required();
-  cmd->add_option("--seed", a->seed, "Scenario seed")->required();
+  cmd->add_option("--seed", a->seed, "Scenario seed")->required()->check(seed_number());
   cmd->add_option("--model", a->model, "Model file (JSON) for MODIA; default: the prior model");
   auto* at = cmd->add_option("--at", a->at, "Comma-separated times in seconds, e.g. 0,6.3,12 (the first step at or after each)");
-  auto* every = cmd->add_option("--every", a->every, "Snapshot every DT seconds from t = 0")->check(CLI::PositiveNumber);
+  auto* every = cmd->add_option("--every", a->every, "Snapshot every DT seconds from t = 0")->check(positive_number());
   at->excludes(every);
   cmd->add_option("--view", a->view, "Camera: topdown or chase")->check(CLI::IsMember({"topdown", "chase"}))->capture_default_str();
   cmd->add_option("--size", a->size, "Image size WIDTHxHEIGHT")->capture_default_str();
@@ -107,7 +107,19 @@ void add_render(CLI::App& app) {
     const auto pomdp = a->model.empty() ? planner::make_stop_uncontrolled(planner::StopUncontrolledParams{})
                                         : planner::load_model_pomdp(a->model);
     const auto policy = planner::solve_qmdp(pomdp);
+    // A folder this run creates is removed again if the run fails (issue 10:
+    // `--at 1000` left an empty one).
+    std::error_code ec;
+    const bool existed = std::filesystem::exists(a->out, ec);
     std::filesystem::create_directories(a->out);
+    struct RemoveIfFailed {
+      std::filesystem::path dir;
+      bool armed;
+      ~RemoveIfFailed() {
+        std::error_code ignored;
+        if (armed) std::filesystem::remove_all(dir, ignored);
+      }
+    } cleanup{a->out, !existed};
     experiment::FrameCapture capture(times, a->every, o, a->out);
     agents::EpisodeOptions eo;
     eo.record_rays = o.overlays.rays;
@@ -120,6 +132,7 @@ void add_render(CLI::App& app) {
     const auto sheet = render::contact_sheet(capture.frames(), capture.captions());
     render::write_png(std::filesystem::path(a->out) / "contact_sheet.png", sheet);
     std::cout << (std::filesystem::path(a->out) / "contact_sheet.png").string() << "\n";
+    cleanup.armed = false;
   });
 }
 

@@ -3,9 +3,11 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -19,10 +21,14 @@
 #include "planner/atomic_file.h"
 #include "tools/efsim/commands.h"
 #include "tools/experiment/files.h"
+#include "tools/experiment/interrupt.h"
 #include "worlds/world_file.h"
 
 namespace efsim::cli {
 namespace {
+
+// Seeds per resume unit of `generate` (--batch): its memory is one batch's episodes.
+constexpr long kGenerateBatch = 1000;
 
 struct LoadedModel {
   planner::Pomdp pomdp;
@@ -46,6 +52,7 @@ struct RunArgs {
 struct GenerateArgs {
   std::string world = "worlds/t_intersection.xml", env = "all", seeds = "0..100", model, policy = "modia", out;
   int jobs = 0;
+  long batch = kGenerateBatch;
 };
 
 void run_command(const RunArgs& a) {
@@ -76,7 +83,13 @@ std::vector<std::string> split_envs(const agents::Scenario& sc, const std::strin
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  for (const auto& e : out) agents::select_environment(sc, e);  // validates (throws)
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    agents::select_environment(sc, out[i]);  // validates (throws)
+    for (std::size_t j = 0; j < i; ++j)
+      if (out[j] == out[i])
+        throw std::invalid_argument("--env: environment " + out[i] + " is listed twice (items " + std::to_string(j + 1) +
+                                    " and " + std::to_string(i + 1) + ")");
+  }
   return out;
 }
 
@@ -90,10 +103,14 @@ void generate_command(const GenerateArgs& a) {
   std::vector<agents::EnvSelection> selections;
   for (const auto& e : envs) selections.push_back(agents::select_environment(scenario, e));
 
-  // Resumable, one environment at a time: each finished environment leaves
-  // OUT/<env>.hist and OUT/.generate/<env>-<key>.csv (its metrics rows), keyed
-  // by what the episodes depend on; a rerun skips environments whose pair is
-  // there. metrics.csv is assembled from the rows at the end.
+  // Resumable in batches of kGenerateBatch seeds, so memory stays bounded
+  // however many seeds are asked for (issue 10: 0..999999 held one whole
+  // environment, 702 MB after 40 s). Batch 0 of an environment goes to
+  // OUT/<env>.hist, batch b > 0 to the shard OUT/<env>.partNNNNNN.hist (read
+  // after it, in name order); each finished batch leaves its metrics rows in
+  // OUT/.generate/<env>-<key>-<b>.csv, keyed by what the episodes depend on,
+  // written last. A rerun skips batches whose pair is there; SIGINT/SIGTERM
+  // stop at an episode boundary, keep the finished batches and exit 130.
   const std::filesystem::path dir(a.out);
   const std::filesystem::path parts = dir / ".generate";
   std::filesystem::create_directories(parts);
@@ -103,61 +120,102 @@ void generate_command(const GenerateArgs& a) {
   for (auto s : seeds) seeds_key += std::to_string(s) + ",";
   const std::string run_key = std::string(EFSIM_VERSION) + " " + experiment::content_hash(experiment::read_file("/proc/self/exe")) + "\n" + experiment::read_file(a.world) + "\n" +
                               (a.model.empty() ? std::string("prior") : experiment::read_file(a.model)) + "\n" +
-                              a.policy + "\n" + seeds_key;
+                              a.policy + "\n" + seeds_key + "\nbatch " + std::to_string(a.batch);
   const long total = static_cast<long>(envs.size() * seeds.size());
   const int jobs = a.jobs > 0 ? a.jobs : omp_get_num_procs();
   const bool progress = isatty(STDERR_FILENO);
   std::atomic<long> done{0};
   agents::EpisodeOptions opt;
   opt.policy = policy;
-  std::string rows;
+  // metrics.csv is streamed to its temporary and renamed at the end.
+  const auto metrics_path = dir / "metrics.csv";
+  const auto metrics_tmp = planner::temporary_sibling(metrics_path);
+  planner::refuse_directory(metrics_path);
+  std::ofstream metrics(metrics_tmp, std::ios::binary | std::ios::trunc);
+  if (!metrics) throw std::runtime_error(metrics_path.string() + ": cannot open for writing");
+  struct RemoveTmp {
+    std::filesystem::path p;
+    bool keep = false;
+    ~RemoveTmp() {
+      std::error_code ec;
+      if (!keep) std::filesystem::remove(p, ec);
+    }
+  } remove_tmp{metrics_tmp};
+  metrics << agents::metrics_csv_header();
   std::size_t goals = 0, collisions = 0, reused = 0;
+  const auto batch = static_cast<std::size_t>(a.batch);
+  const std::size_t n_batches = (seeds.size() + batch - 1) / batch;
+  experiment::InterruptGuard guard;
+  auto shard = [&](const std::string& env, std::size_t b) {
+    char name[32];
+    std::snprintf(name, sizeof name, "part%06zu", b);
+    return b == 0 ? planner::histories_path(dir, env) : planner::histories_path(dir, env, name);
+  };
   for (std::size_t k = 0; k < envs.size(); ++k) {
-    const auto part = parts / (envs[k] + "-" + experiment::content_hash(run_key + envs[k]) + ".csv");
-    const auto hist_path = planner::histories_path(dir, envs[k]);
-    if (std::filesystem::exists(part) && std::filesystem::exists(hist_path)) {
-      const std::string text = experiment::read_file(part);
-      rows += text;
-      for (std::size_t at = text.find(",goal,"); at != std::string::npos; at = text.find(",goal,", at + 1)) ++goals;
-      for (std::size_t at = text.find(",collision,"); at != std::string::npos; at = text.find(",collision,", at + 1))
-        ++collisions;
-      reused += seeds.size();
-      done += static_cast<long>(seeds.size());
-      continue;
+    // Shards of an earlier, longer run would be read as this run's episodes.
+    std::error_code ec;
+    for (std::size_t b = n_batches;; ++b) {
+      if (!std::filesystem::remove(shard(envs[k], b), ec)) break;
     }
-    const long n_seeds = static_cast<long>(seeds.size());
-    std::vector<agents::EpisodeResult> results(seeds.size());
-    std::vector<std::string> errors(seeds.size());
+    const std::string env_key = experiment::content_hash(run_key + envs[k]);
+    for (std::size_t b = 0; b < n_batches; ++b) {
+      const std::size_t lo = b * batch, hi = std::min(seeds.size(), lo + batch);
+      const auto part = parts / (envs[k] + "-" + env_key +
+                                 (b == 0 ? std::string() : "-" + std::to_string(b)) + ".csv");
+      const auto hist_path = shard(envs[k], b);
+      if (std::filesystem::exists(part) && std::filesystem::exists(hist_path)) {
+        const std::string text = experiment::read_file(part);
+        metrics << text;
+        for (std::size_t at = text.find(",goal,"); at != std::string::npos; at = text.find(",goal,", at + 1)) ++goals;
+        for (std::size_t at = text.find(",collision,"); at != std::string::npos; at = text.find(",collision,", at + 1))
+          ++collisions;
+        reused += hi - lo;
+        done += static_cast<long>(hi - lo);
+        continue;
+      }
+      const long n_seeds = static_cast<long>(hi - lo);
+      std::vector<agents::EpisodeResult> results(hi - lo);
+      std::vector<std::string> errors(hi - lo);
 #pragma omp parallel for schedule(dynamic) num_threads(jobs)
-    for (long i = 0; i < n_seeds; ++i) {
-      try {
-        results[i] = agents::run_episode(scenario, selections[k], seeds[i], model->pomdp, model->policy, opt);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-      }
-      const long n = ++done;
-      if (progress && (n % 10 == 0 || n == total)) {
+      for (long i = 0; i < n_seeds; ++i) {
+        if (experiment::interrupt_requested()) continue;
+        try {
+          results[i] = agents::run_episode(scenario, selections[k], seeds[lo + i], model->pomdp, model->policy, opt);
+        } catch (const std::exception& e) {
+          errors[i] = e.what();
+        }
+        const long n = ++done;
+        if (progress && (n % 10 == 0 || n == total)) {
 #pragma omp critical(efsim_progress)
-        std::fprintf(stderr, "\rgenerate: %ld/%ld episodes", n, total);
+          std::fprintf(stderr, "\rgenerate: %ld/%ld episodes", n, total);
+        }
       }
+      if (experiment::interrupt_requested()) {
+        if (progress) std::fprintf(stderr, "\n");
+        throw ExitError(130, "generate: interrupted after " + std::to_string(b) + " of " + std::to_string(n_batches) +
+                                 " batches of " + envs[k] + "; rerun the same command to resume");
+      }
+      for (const auto& e : errors)
+        if (!e.empty()) throw std::runtime_error(e);
+      std::vector<planner::EpisodeHistory> hist;
+      std::string env_rows;
+      for (const auto& r : results) {
+        hist.push_back(r.history);
+        env_rows += agents::metrics_csv_row(r);
+        goals += r.outcome == agents::Outcome::goal;
+        collisions += r.outcome == agents::Outcome::collision;
+      }
+      planner::write_histories(hist_path, hist);
+      agents::write_file_atomic(part, env_rows);  // last: marks the batch done
+      metrics << env_rows;
     }
-    for (const auto& e : errors)
-      if (!e.empty()) throw std::runtime_error(e);
-    std::vector<planner::EpisodeHistory> hist;
-    std::string env_rows;
-    for (const auto& r : results) {
-      hist.push_back(r.history);
-      env_rows += agents::metrics_csv_row(r);
-      goals += r.outcome == agents::Outcome::goal;
-      collisions += r.outcome == agents::Outcome::collision;
-    }
-    planner::write_histories(hist_path, hist);
-    agents::write_file_atomic(part, env_rows);  // last: marks the environment done
-    rows += env_rows;
   }
   if (progress) std::fprintf(stderr, "\n");
   if (reused) std::fprintf(stderr, "generate: %zu episodes reused from an earlier run in %s\n", reused, a.out.c_str());
-  agents::write_file_atomic(dir / "metrics.csv", agents::metrics_csv_header() + rows);
+  metrics.close();
+  if (!metrics) throw std::runtime_error(metrics_path.string() + ": write failed");
+  planner::move_into_place(metrics_tmp, metrics_path);
+  remove_tmp.keep = true;
   std::printf("generated %ld episodes (%zu environments x %zu seeds, %s, model %s): %zu goal, %zu collision -> %s\n",
               total, envs.size(), seeds.size(), agents::ego_policy_name(policy), model->label.c_str(), goals,
               collisions, a.out.c_str());
@@ -171,7 +229,7 @@ void register_world_commands(CLI::App& app) {
     auto* c = app.add_subcommand("run", "Run one closed-loop episode; write OUT/episode.json and OUT/trace.csv");
     c->add_option("--world", args->world, "World file (XML, schema in worlds/README.md)")->capture_default_str();
     c->add_option("--env", args->env, "Environment VIS-DENSITY-BEHAVIOR, e.g. no-low-normal")->capture_default_str();
-    c->add_option("--seed", args->seed, "Episode seed (with --env fixes every random number)")->capture_default_str();
+    c->add_option("--seed", args->seed, "Episode seed (with --env fixes every random number)")->capture_default_str()->check(seed_number());
     c->add_option("--model", args->model, "Model file (JSON) for MODIA; default: the prior model");
     c->add_option("--policy", args->policy, "Ego policy: modia | always-go (ignores rivals, obeys the stop sign)")
         ->capture_default_str();
@@ -189,6 +247,10 @@ void register_world_commands(CLI::App& app) {
     c->add_option("--policy", args->policy, "Ego policy: modia | always-go")->capture_default_str();
     c->add_option("--jobs", args->jobs, "Parallel episodes (0 = all cores); outputs do not depend on it")
         ->capture_default_str();
+    c->add_option("--batch", args->batch,
+                  "Seeds per resume unit: memory holds one batch; batch b > 0 goes to OUT/<env>.partNNNNNN.hist")
+        ->capture_default_str()
+        ->check(whole_number(1));
     c->add_option("--out", args->out, "Output folder (created)")->required();
     c->callback([args] { generate_command(*args); });
   }

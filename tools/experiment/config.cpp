@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -120,6 +121,7 @@ std::vector<std::uint64_t> range(std::uint64_t a, std::uint64_t b) {
 
 std::vector<std::uint64_t> parse_seed_list(const std::string& text) {
   const auto bad = [&] { return std::invalid_argument("bad seed range '" + text + "': want A..B or A,B,C"); };
+  constexpr std::uint64_t kMaxSeeds = 10'000'000;
   std::vector<std::uint64_t> out;
   if (trim(text).empty()) throw bad();
   for (const auto& part : split(text, ',')) {
@@ -129,26 +131,65 @@ std::vector<std::uint64_t> parse_seed_list(const std::string& text) {
       if (!parse_u64(part, a)) throw bad();
       out.push_back(a);
     } else {
-      if (!parse_u64(trim(part.substr(0, dots)), a) || !parse_u64(trim(part.substr(dots + 2)), b) || b < a ||
-          b - a > 10'000'000)
+      if (!parse_u64(trim(part.substr(0, dots)), a) || !parse_u64(trim(part.substr(dots + 2)), b) || b < a)
         throw bad();
+      if (b - a >= kMaxSeeds || out.size() + (b - a) >= kMaxSeeds)
+        throw std::invalid_argument("bad seed range '" + text + "': more than the limit of " +
+                                    std::to_string(kMaxSeeds) + " seeds");
       for (auto i = a;; ++i) {  // not `i <= b`: that never ends for b = UINT64_MAX
         out.push_back(i);
         if (i == b) break;
       }
     }
   }
+  // A repeated seed would run the same episode twice and count it twice.
+  std::vector<std::uint64_t> sorted = out;
+  std::sort(sorted.begin(), sorted.end());
+  const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+  if (dup != sorted.end()) {
+    const auto first = std::find(out.begin(), out.end(), *dup);
+    const auto second = std::find(first + 1, out.end(), *dup);
+    throw std::invalid_argument("bad seed range '" + text + "': seed " + std::to_string(*dup) +
+                                " is listed twice (items " + std::to_string(first - out.begin() + 1) + " and " +
+                                std::to_string(second - out.begin() + 1) + ")");
+  }
   return out;
 }
 
+void check_holdouts(const ExperimentConfig& c, const std::string& holdout_where, const std::string& efforts_where) {
+  for (const auto& h : c.holdouts) {
+    if (std::find(c.training_envs.begin(), c.training_envs.end(), h) == c.training_envs.end())
+      throw std::runtime_error(holdout_where + ": " + planner::environment_name(h) +
+                               " is not among the training environments of " + c.training_at);
+    const auto sources = static_cast<int>(c.training_envs.size()) - 1;
+    for (int effort : c.efforts)
+      if (effort > sources)
+        throw std::runtime_error(efforts_where + ": effort " + std::to_string(effort) + " needs " +
+                                 std::to_string(effort) + " training environments besides the holdout " +
+                                 planner::environment_name(h) + ", but " + c.training_at + " gives " +
+                                 std::to_string(sources));
+  }
+}
+
+void check_world_file(const ExperimentConfig& c) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(c.world_file, ec))
+    throw std::runtime_error(c.world_origin + ": no file '" + c.world_file.string() + "'" +
+                             (c.world_relative ? " (a relative path is relative to the config file)" : ""));
+}
+
 ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
-  const std::string file = path.string();
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(file + ": cannot open the experiment config");
+  if (!in) throw std::runtime_error(path.string() + ": cannot open the experiment config");
   std::stringstream ss;
   ss << in.rdbuf();
+  return parse_experiment_config(ss.str(), path);
+}
+
+ExperimentConfig parse_experiment_config(const std::string& text, const std::filesystem::path& path) {
+  const std::string file = path.string();
   ExperimentConfig c;
-  c.text = ss.str();
+  c.text = text;
   tinyxml2::XMLDocument doc;
   if (doc.Parse(c.text.data(), c.text.size()) != tinyxml2::XML_SUCCESS)
     throw std::runtime_error(file + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML (" + doc.ErrorName() + ")");
@@ -162,6 +203,7 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
   c.training_seeds = range(0, 100);
   c.holdouts = {planner::parse_environment("no-low-normal")};
   bool have_world = false, holdout_all = false;
+  int training_line = 0, efforts_line = 0, holdout_line = 0;
   std::set<std::string> seen;
   for (auto* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string name = e->Name();
@@ -174,9 +216,12 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
       const std::string w = el.text("file", "");
       if (w.empty()) el.fail("attribute 'file' is required");
       c.world_file = path.parent_path() / w;
+      c.world_origin = file + ":" + std::to_string(e->GetLineNum()) + ": <world>: attribute 'file'";
+      c.world_relative = std::filesystem::path(w).is_relative();
       have_world = true;
     } else if (name == "training") {
       Element el(e, file, {"environments", "seeds", "prior_count"});
+      training_line = e->GetLineNum();
       c.training_envs = el.envs("environments", c.training_envs);
       c.training_seeds = el.seeds("seeds", c.training_seeds);
       c.prior_count = el.number("prior_count", c.prior_count, 0, 1e12);
@@ -184,12 +229,15 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
       if (!(c.prior_count > 0)) el.fail("attribute 'prior_count': must be > 0");
     } else if (name == "evaluation") {
       Element el(e, file, {"holdout", "efforts", "trials", "first_seed"});
+      if (el.raw("holdout")) holdout_line = e->GetLineNum();
       // "all": every training environment in turn (resolved below, as
       // <training> may come later in the file).
       holdout_all = el.text("holdout", "") == "all";
       if (!holdout_all) c.holdouts = el.envs("holdout", c.holdouts);
       if (const char* v = el.raw("efforts")) {
+        efforts_line = e->GetLineNum();
         c.efforts.clear();
+        if (trim(v).empty()) el.fail("attribute 'efforts': empty list (want efforts in 1..17, e.g. \"1,4,17\")");
         for (const auto& part : split(v, ',')) {
           std::uint64_t x = 0;
           if (!parse_u64(part, x) || x < 1 || x > 17)
@@ -230,6 +278,14 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
     }
   }
   if (holdout_all) c.holdouts = c.training_envs;
+  // Checked here, before any work (issue 10: these failed only after the
+  // whole training stage, without a line).
+  c.training_at =
+      training_line ? "<training> at line " + std::to_string(training_line) : std::string("the default <training>");
+  check_holdouts(c, file + ":" + std::to_string(holdout_line ? holdout_line : root->GetLineNum()) +
+                        ": <evaluation>: attribute 'holdout'",
+                 file + ":" + std::to_string(efforts_line ? efforts_line : root->GetLineNum()) +
+                     ": <evaluation>: attribute 'efforts'");
   if (!have_world)
     throw std::runtime_error(file + ":" + std::to_string(root->GetLineNum()) +
                              ": <experiment> needs a <world file=\"...\"/>");

@@ -16,6 +16,9 @@ enum class KernelChoice { fixed, fitted };  // ℓ from the config, or fitted by
 
 struct ExperimentConfig {
   std::filesystem::path world_file;              // resolved relative to the config file
+  std::string world_origin;                      // "FILE:LINE: <world>: attribute 'file'", for messages
+  bool world_relative = false;                   // the config gave a relative path
+  std::string training_at;                       // "<training> at line N", for messages
   std::vector<planner::Environment> training_envs;  // default all 18
   std::vector<std::uint64_t> training_seeds;     // default 0..100
   double prior_count = 2000;
@@ -36,6 +39,18 @@ struct ExperimentConfig {
 // Throws std::runtime_error "FILE:LINE: message" for malformed XML, unknown
 // elements/attributes and out-of-range values.
 ExperimentConfig load_experiment_config(const std::filesystem::path& path);
+// The same from the config's text; `path` names it in messages and anchors
+// the relative world path.
+ExperimentConfig parse_experiment_config(const std::string& text, const std::filesystem::path& path);
+
+// Every holdout among the training environments, every effort at most the
+// training environments besides the holdout; throws std::runtime_error
+// "WHERE: ..." (the config's FILE:LINE, or the overriding flag). Run by
+// load_experiment_config and again after command-line overrides.
+void check_holdouts(const ExperimentConfig& c, const std::string& holdout_where, const std::string& efforts_where);
+// Throws "FILE:LINE: <world>: attribute 'file': no file 'PATH' (a relative
+// path is relative to the config file)" when the world file is missing.
+void check_world_file(const ExperimentConfig& c);
 
 // "0..100" or "0,3,7" (also mixed: "0..4,9"); throws "bad seed range '…'".
 std::vector<std::uint64_t> parse_seed_list(const std::string& text);

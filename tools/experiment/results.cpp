@@ -49,7 +49,10 @@ std::string display(const std::string& m) {
   return m;
 }
 
-const PaperCell* paper_cell(const std::string& method, int effort) {
+// The paper measured one holdout, no-low-normal: its figures belong to that
+// holdout's cells only (issue 10: they were repeated for every holdout).
+const PaperCell* paper_cell(const std::string& holdout, const std::string& method, int effort) {
+  if (holdout != "no-low-normal") return nullptr;
   for (const auto& c : paper_table1())
     if (method == c.method && effort == c.effort) return &c;
   return nullptr;
@@ -192,7 +195,7 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
            format_double(c.time_taken.mean) + "," + format_double(c.time_taken.std) + "," +
            std::to_string(c.goals) + "," + std::to_string(c.collisions) + "," + std::to_string(c.deadlocks) +
            "," + std::to_string(c.timeouts) + "," + format_double(c.mean_total_time);
-      const PaperCell* p = paper_cell(c.method, c.effort);
+      const PaperCell* p = paper_cell(c.holdout, c.method, c.effort);
       if (p)
         t += "," + fmt(p->risk) + "," + fmt(p->risk_sd) + "," + fmt(p->discomfort) + "," + fmt(p->discomfort_sd) +
              "," + fmt(p->time) + "," + fmt(p->time_sd);
@@ -325,7 +328,7 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
       std::string last;
       for (const auto& c : cells) {
         if (c.holdout != h) continue;
-        const PaperCell* p = paper_cell(c.method, c.effort);
+        const PaperCell* p = paper_cell(c.holdout, c.method, c.effort);
         t += "| " + (c.method == last ? std::string() : display(c.method)) + " | " +
              (c.effort ? std::to_string(c.effort) : "−") + " | " + pm(c.collision_risk) + " | " + pm(c.discomfort) +
              " | " + pm(c.time_taken) + " | " +

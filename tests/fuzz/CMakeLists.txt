@@ -1,0 +1,54 @@
+# libFuzzer targets, one per reader (issue 10). Built only with -DEFSIM_FUZZ=ON
+# in a separate build folder configured with clang-14 (Debian's libFuzzer is
+# libclang-rt-14-dev):
+#   cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+#         -DEFSIM_FUZZ=ON -DEFSIM_BUILD_TESTS=OFF -DEFSIM_BUILD_BENCH=OFF
+#   cmake --build build-fuzz -j2 --target fuzz_all
+#   sh tests/fuzz/run build-fuzz 60       # each target for 60 s on its seed corpus
+# The readers are compiled here from their sources into fuzz-only static
+# libraries with coverage + ASan + UBSan, so a fuzz build compiles only what
+# the readers need (no renderer, no CLI) and does not depend on how the main
+# targets are defined.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "EFSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+endif()
+set(EFSIM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g -O1)
+set(root ${PROJECT_SOURCE_DIR})
+
+function(efsim_fuzz_lib name)
+  add_library(${name} STATIC ${ARGN})
+  target_compile_options(${name} PRIVATE ${EFSIM_FUZZ_FLAGS})
+  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+endfunction()
+file(GLOB fuzz_planner_srcs ${root}/planner/*.cpp)
+efsim_fuzz_lib(fuzz_planner ${fuzz_planner_srcs})
+file(GLOB fuzz_sim_srcs ${root}/sim/*.cpp)
+efsim_fuzz_lib(fuzz_sim ${fuzz_sim_srcs})
+target_link_libraries(fuzz_sim PUBLIC efsim_bullet Eigen3::Eigen)
+file(GLOB fuzz_agents_srcs ${root}/agents/*.cpp)
+efsim_fuzz_lib(fuzz_agents ${fuzz_agents_srcs})
+target_link_libraries(fuzz_agents PUBLIC fuzz_sim fuzz_planner)
+
+# fuzz_NAME from NAME.cpp, linked with the listed libraries / extra sources.
+set(EFSIM_FUZZ_TARGETS "")
+function(efsim_fuzz name)
+  cmake_parse_arguments(F "" "" "LIBS;SOURCES" ${ARGN})
+  add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp ${F_SOURCES})
+  target_compile_options(fuzz_${name} PRIVATE ${EFSIM_FUZZ_FLAGS})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS})
+  set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+  set(EFSIM_FUZZ_TARGETS ${EFSIM_FUZZ_TARGETS} fuzz_${name} PARENT_SCOPE)
+endfunction()
+
+efsim_fuzz(pomdp LIBS fuzz_planner)
+efsim_fuzz(model_json LIBS fuzz_planner)
+efsim_fuzz(params_json LIBS fuzz_planner)
+efsim_fuzz(hist LIBS fuzz_planner)
+efsim_fuzz(world_xml LIBS fuzz_agents SOURCES ${root}/worlds/world_file.cpp)
+efsim_fuzz(experiment_config LIBS fuzz_planner tinyxml2::tinyxml2 SOURCES ${root}/tools/experiment/config.cpp)
+efsim_fuzz(trace_jsonl LIBS fuzz_agents SOURCES ${root}/tools/debug/trace.cpp)
+efsim_fuzz(trace_csv LIBS fuzz_planner PNG::PNG
+           SOURCES ${root}/render/episode_plots.cpp ${root}/render/svg_plot.cpp ${root}/render/image.cpp)
+add_custom_target(fuzz_all DEPENDS ${EFSIM_FUZZ_TARGETS})
