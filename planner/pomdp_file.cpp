@@ -629,72 +629,77 @@ class Parser {
     return m;
   }
 
+  // The last entries of one group of R entries, by what they cover: every
+  // (s', o), one s', one o, or one (s', o). Values are entry index + 1 (0 = none),
+  // so the entry written last wins by a max.
+  struct LastEntries {
+    std::uint32_t all = 0, partial = 0;  // partial: the latest entry that is not `all`
+    std::unordered_map<std::uint64_t, std::uint32_t> at_n, at_o, at_no;
+  };
+  void add_entry(LastEntries& l, std::uint32_t k) const {
+    const REntry& e = R_[k];
+    const std::uint32_t v = k + 1;
+    if (e.n < 0 && e.o < 0) {
+      l.all = std::max(l.all, v);
+      return;
+    }
+    l.partial = std::max(l.partial, v);
+    if (e.o < 0) l.at_n[static_cast<std::uint64_t>(e.n)] = v;
+    else if (e.n < 0) l.at_o[static_cast<std::uint64_t>(e.o)] = v;
+    else l.at_no[static_cast<std::uint64_t>(e.n) * O() + static_cast<std::uint64_t>(e.o)] = v;
+  }
+  static std::uint32_t last_of(const LastEntries& l, std::uint64_t n, std::uint64_t o, std::uint64_t no) {
+    std::uint32_t best = l.all;
+    if (const auto f = l.at_n.find(n); f != l.at_n.end()) best = std::max(best, f->second);
+    if (const auto f = l.at_o.find(o); f != l.at_o.end()) best = std::max(best, f->second);
+    if (const auto f = l.at_no.find(no); f != l.at_no.end()) best = std::max(best, f->second);
+    return best;
+  }
+
   // R(s,a) = Σ_{s'} T Σ_o Z R(s,a,s',o), where R(s,a,s',o) is the last entry
-  // matching it (0 when none). Entries are grouped by how they name (a, s) so
-  // that memory stays proportional to the entries; per (a, s) the matching
-  // entries are merged in file order, and per (s', o) of the row's support the
-  // last matching entry is found through maps keyed by (s', o), s' and o.
+  // matching it (0 when none). Entries are grouped by how they name (a, s):
+  // (a, s), (a, *), (*, s), (*, *); the groups shared by many rows are indexed
+  // once, so time and memory stay proportional to the entries plus the rows'
+  // supports however many wildcard entries a file has (no dense |S|·|O| scratch).
   std::vector<double> expected_rewards(const Pomdp& m) const {
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> exact;  // a*S+s
-    std::vector<std::vector<std::uint32_t>> by_a(A()), by_s(S());
-    std::vector<std::uint32_t> any;
+    std::unordered_map<std::uint64_t, LastEntries> exact;  // a*S+s
+    std::vector<LastEntries> by_a(A());
+    std::unordered_map<std::uint64_t, LastEntries> by_s;
+    LastEntries any;
     for (std::size_t i = 0; i < R_.size(); ++i) {
       const REntry& e = R_[i];
       const auto k = static_cast<std::uint32_t>(i);
-      if (e.a >= 0 && e.s >= 0) exact[static_cast<std::uint64_t>(e.a) * S() + static_cast<std::uint64_t>(e.s)].push_back(k);
-      else if (e.a >= 0) by_a[static_cast<std::size_t>(e.a)].push_back(k);
-      else if (e.s >= 0) by_s[static_cast<std::size_t>(e.s)].push_back(k);
-      else any.push_back(k);
+      if (e.a >= 0 && e.s >= 0) add_entry(exact[static_cast<std::uint64_t>(e.a) * S() + static_cast<std::uint64_t>(e.s)], k);
+      else if (e.a >= 0) add_entry(by_a[static_cast<std::size_t>(e.a)], k);
+      else if (e.s >= 0) add_entry(by_s[static_cast<std::uint64_t>(e.s)], k);
+      else add_entry(any, k);
     }
     std::vector<double> out(S() * A(), 0.0);
-    std::vector<std::uint32_t> b;
-    std::unordered_map<std::uint64_t, std::uint32_t> at_no, at_n, at_o;  // last entry index + 1
-    static const std::vector<std::uint32_t> kNone;
+    const LastEntries none;
     for (std::size_t a = 0; a < A(); ++a)
       for (std::size_t s = 0; s < S(); ++s) {
-        const auto it = exact.find(static_cast<std::uint64_t>(a) * S() + s);
-        const auto& e1 = it == exact.end() ? kNone : it->second;
-        const auto& e2 = by_a[a];
-        const auto& e3 = by_s[s];
-        if (e1.empty() && e2.empty() && e3.empty() && any.empty()) continue;
-        b.clear();
-        b.insert(b.end(), e1.begin(), e1.end());
-        b.insert(b.end(), e2.begin(), e2.end());
-        b.insert(b.end(), e3.begin(), e3.end());
-        b.insert(b.end(), any.begin(), any.end());
-        std::sort(b.begin(), b.end());
-        // The last entry covering every (s',o) makes all earlier ones irrelevant.
-        std::size_t from = 0;
-        for (std::size_t k = b.size(); k-- > 0;)
-          if (R_[b[k]].n < 0 && R_[b[k]].o < 0) { from = k; break; }
-        if (from + 1 == b.size() && R_[b[from]].n < 0 && R_[b[from]].o < 0) {
-          out[s * A() + a] = R_[b[from]].value;  // T and Z rows sum to 1
+        const auto ie = exact.find(static_cast<std::uint64_t>(a) * S() + s);
+        const auto is = by_s.find(s);
+        const LastEntries* groups[4] = {ie == exact.end() ? &none : &ie->second, &by_a[a],
+                                        is == by_s.end() ? &none : &is->second, &any};
+        std::uint32_t all = 0, partial = 0;
+        for (const LastEntries* g : groups) {
+          all = std::max(all, g->all);
+          partial = std::max(partial, g->partial);
+        }
+        if (all == 0 && partial == 0) continue;
+        if (all > partial) {  // the last entry covers every (s', o); T and Z rows sum to 1
+          out[s * A() + a] = R_[all - 1].value;
           continue;
         }
-        std::uint32_t all = 0;  // index + 1 of the covering entry, 0 = none
-        at_no.clear();
-        at_n.clear();
-        at_o.clear();
-        for (std::size_t k = from; k < b.size(); ++k) {
-          const REntry& e = R_[b[k]];
-          const std::uint32_t v = b[k] + 1;
-          if (e.n < 0 && e.o < 0) all = v;
-          else if (e.o < 0) at_n[static_cast<std::uint64_t>(e.n)] = v;
-          else if (e.n < 0) at_o[static_cast<std::uint64_t>(e.o)] = v;
-          else at_no[static_cast<std::uint64_t>(e.n) * O() + static_cast<std::uint64_t>(e.o)] = v;
-        }
-        auto last = [](const std::unordered_map<std::uint64_t, std::uint32_t>& mp, std::uint64_t key) {
-          const auto f = mp.find(key);
-          return f == mp.end() ? 0u : f->second;
-        };
         double r = 0;
         for (const auto& t : m.T[a].row(s)) {
           const auto n = static_cast<std::uint64_t>(t.col);
-          const std::uint32_t best_n = std::max(all, last(at_n, n));
           double inner = 0;
           for (const auto& z : m.Z[a].row(static_cast<std::size_t>(t.col))) {
             const auto o = static_cast<std::uint64_t>(z.col);
-            const std::uint32_t best = std::max({best_n, last(at_o, o), last(at_no, n * O() + o)});
+            std::uint32_t best = 0;
+            for (const LastEntries* g : groups) best = std::max(best, last_of(*g, n, o, n * O() + o));
             if (best != 0) inner += z.p * R_[best - 1].value;
           }
           r += t.p * inner;

@@ -185,7 +185,7 @@ sim::OrientedBox read_box(Elem& e) {
 agents::RouteDesc read_route(Elem& e, const std::string& file, double arc_step) {
   agents::RouteDesc r;
   r.id = e.text("id", "", true);
-  r.width = e.length("width", r.width, 1000);  // RouteDesc's documented default (2.8)
+  r.width = e.length("width", r.width, 20);  // RouteDesc's documented default (2.8)
   for (const auto* c : e.children({"point", "arc"})) {
     Elem p(c, file);
     const Vec2 q{p.coord("x"), p.coord("y")};
@@ -261,7 +261,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         agents::LaneDesc lane;
         lane.id = le.text("id", "", true);
         unique_name(le, "lane id", lane.id);
-        lane.width = le.length("width", lane.width, 1000);
+        lane.width = le.length("width", lane.width, 20);
         lane.through = le.flag("through", false);
         lane.centerline = le.points("points");
         le.finish();

@@ -2,6 +2,7 @@
 // and leaves nothing behind (no *.tmp-PID, no empty output folder).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 

@@ -84,7 +84,7 @@ TEST_CASE("bad configs name file, line and field") {
 TEST_CASE("holdout all means every training environment, whatever the element order") {
   TempDir dir;
   write_text(dir / "c.xml",
-             "<experiment><world file='w.xml'/><evaluation holdout='all'/>"
+             "<experiment><world file='w.xml'/><evaluation holdout='all' efforts='1'/>"
              "<training environments='no-low-normal,yes-high-aggressive'/></experiment>");
   const auto c = load_experiment_config(dir / "c.xml");
   REQUIRE(c.holdouts.size() == 2);

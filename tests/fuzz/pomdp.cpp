@@ -27,6 +27,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     efsim::fuzz::check_message(e);
     return 0;
   }
+  // The round trip is about exactness, not scale: a 4-million-row model read
+  // from a few bytes (`T: * identity`) would be written as hundreds of MB.
+  std::size_t entries = 0;
+  for (const auto& t : m.T) entries += t.entries.size();
+  for (const auto& z : m.Z) entries += z.entries.size();
+  if (entries > 100000) return 0;
   std::string text;
   try {
     text = pomdp_to_text(m);
