@@ -145,7 +145,6 @@ class Parser {
   std::unordered_map<std::string, int> lookup_[3];
   bool declared_[3] = {false, false, false};
   std::vector<double> start_;
-  int start_line_ = 0;
   bool preamble_done_ = false;
   WriteLog T_, O_;
   std::vector<REntry> R_;

@@ -224,6 +224,13 @@ TEST_CASE("hostile cli: experiment config checked before any work") {
   CHECK(r.status == 1);
   CHECK(r.err == "efsim: " + (dir / "copy.xml").string() + ":2: <world>: attribute 'file': no file '" +
                      (dir / "t_intersection.xml").string() + "' (a relative path is relative to the config file)\n");
+  write_text(dir / "two.xml", "<experiment>\n<world file='" + kWorld +
+                                 "'/>\n<training environments='no-low-normal,no-low-cautious'/>\n"
+                                 "<evaluation efforts='1'/>\n</experiment>\n");
+  r = run_efsim("experiment --quiet --config " + q(dir / "two.xml") + " --holdout yes-low-normal --out " +
+                q(dir / "out"));
+  CHECK(r.status == 1);
+  CHECK(r.err == "efsim: --holdout: yes-low-normal is not among the training environments of <training> at line 3\n");
   r = run_efsim("experiment --quiet --per-axis --out " + q(dir / "out"));
   CHECK(r.status == 1);
   CHECK(r.err == "efsim: --per-axis: only with --kernel fitted (or lengthscale=\"fitted\" in the config)\n");

@@ -2,7 +2,9 @@
 # in a separate build folder configured with clang-14 (Debian's libFuzzer is
 # libclang-rt-14-dev):
 #   cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-#         -DEFSIM_FUZZ=ON -DEFSIM_BUILD_TESTS=OFF -DEFSIM_BUILD_BENCH=OFF
+#         -DEFSIM_FUZZ=ON -DEFSIM_WERROR=OFF -DEFSIM_BUILD_TESTS=OFF -DEFSIM_BUILD_BENCH=OFF
+# (-Werror stays the GCC build's gate: clang-14 warns about code of other folders,
+# e.g. an unused private field, which must not stop the fuzz step)
 #   cmake --build build-fuzz -j2 --target fuzz_all
 #   sh tests/fuzz/run build-fuzz 60       # each target for 60 s on its seed corpus
 # The readers are compiled here from their sources into fuzz-only static
@@ -50,5 +52,6 @@ efsim_fuzz(world_xml LIBS fuzz_agents SOURCES ${root}/worlds/world_file.cpp)
 efsim_fuzz(experiment_config LIBS fuzz_planner tinyxml2::tinyxml2 SOURCES ${root}/tools/experiment/config.cpp)
 efsim_fuzz(trace_jsonl LIBS fuzz_agents SOURCES ${root}/tools/debug/trace.cpp)
 efsim_fuzz(trace_csv LIBS fuzz_planner PNG::PNG
-           SOURCES ${root}/render/episode_plots.cpp ${root}/render/svg_plot.cpp ${root}/render/image.cpp)
+           SOURCES ${root}/render/episode_plots.cpp ${root}/render/svg_plot.cpp
+           ${root}/render/image.cpp ${root}/render/text.cpp)
 add_custom_target(fuzz_all DEPENDS ${EFSIM_FUZZ_TARGETS})
