@@ -124,7 +124,7 @@ TEST_CASE("cli: malformed .pomdp files fail with status 1 and FILE:LINE") {
       {"T: 0 : 0\n0.5\n", ":7: T: want 2 probabilities, got 1"},
       {"T: 0 : nowhere : 0 1\n", ":6: unknown state 'nowhere'"},
       {"start: 0.5 0.25 0.25\n", ":6: start: want 2 probabilities, got 3"},
-      {"T: 0 : 0\n0.5 0.4\nT: 0 : 1 : 1 1\nO: * uniform\n", ":6: T: action 0 (0), state 0 (0): row sums to 0.9 (want 1)"},
+      {"T: 0 : 0\n0.5 0.4\nT: 0 : 1 : 1 1\nO: * uniform\n", ":6: T: action 0 (0), state 0 (0): row sums to 0.9 (want 1 within 1e-05)"},
       {"T: 0 : 0 : 1 0.x\n", ":6: bad number '0.x'"},
   };
   int k = 0;

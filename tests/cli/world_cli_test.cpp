@@ -58,7 +58,7 @@ TEST_CASE("bad input: seed range, environment, world file -> exit 1 with one lin
   TempDir d;
   const auto r = run_efsim("generate " + kW + " --seeds 5..1 --out '" + d.path.string() + "'");
   CHECK(r.status == 1);
-  CHECK(r.err == "efsim: bad seed range '5..1'\n");
+  CHECK(r.err == "efsim: bad seed range '5..1': the last seed is below the first\n");
   const auto e = run_efsim("run " + kW + " --env no-huge-normal --out '" + d.path.string() + "'");
   CHECK(e.status == 1);
   CHECK(e.err.find("efsim: unknown environment 'no-huge-normal'") == 0);

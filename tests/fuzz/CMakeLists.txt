@@ -25,12 +25,8 @@ function(efsim_fuzz_lib name)
 endfunction()
 file(GLOB fuzz_planner_srcs ${root}/planner/*.cpp)
 efsim_fuzz_lib(fuzz_planner ${fuzz_planner_srcs})
-file(GLOB fuzz_sim_srcs ${root}/sim/*.cpp)
-efsim_fuzz_lib(fuzz_sim ${fuzz_sim_srcs})
-target_link_libraries(fuzz_sim PUBLIC efsim_bullet Eigen3::Eigen)
-file(GLOB fuzz_agents_srcs ${root}/agents/*.cpp)
-efsim_fuzz_lib(fuzz_agents ${fuzz_agents_srcs})
-target_link_libraries(fuzz_agents PUBLIC fuzz_sim fuzz_planner)
+# The world reader and the trace reader need only headers of sim/ and agents/
+# (checked with nm -u), so those folders are not compiled here.
 
 # fuzz_NAME from NAME.cpp, linked with the listed libraries / extra sources.
 set(EFSIM_FUZZ_TARGETS "")
@@ -48,9 +44,9 @@ efsim_fuzz(pomdp LIBS fuzz_planner)
 efsim_fuzz(model_json LIBS fuzz_planner)
 efsim_fuzz(params_json LIBS fuzz_planner)
 efsim_fuzz(hist LIBS fuzz_planner)
-efsim_fuzz(world_xml LIBS fuzz_agents SOURCES ${root}/worlds/world_file.cpp)
+efsim_fuzz(world_xml LIBS efsim_bullet Eigen3::Eigen tinyxml2::tinyxml2 SOURCES ${root}/worlds/world_file.cpp)
 efsim_fuzz(experiment_config LIBS fuzz_planner tinyxml2::tinyxml2 SOURCES ${root}/tools/experiment/config.cpp)
-efsim_fuzz(trace_jsonl LIBS fuzz_agents SOURCES ${root}/tools/debug/trace.cpp)
+efsim_fuzz(trace_jsonl LIBS fuzz_planner efsim_bullet Eigen3::Eigen SOURCES ${root}/tools/debug/trace.cpp)
 efsim_fuzz(trace_csv LIBS fuzz_planner PNG::PNG
            SOURCES ${root}/render/episode_plots.cpp ${root}/render/svg_plot.cpp
            ${root}/render/image.cpp ${root}/render/text.cpp)
