@@ -2,6 +2,7 @@
 // planner trace, JSON Lines), explain (a trace -> why the ego did what it
 // did at a time, or one rival's DC over time) and view (an episode or one or
 // two traces -> one self-contained HTML page to scrub through).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "agents/episode_io.h"
 #include "tools/debug/explain.h"
 #include "tools/debug/trace_run.h"
+#include "planner/atomic_file.h"
 #include "tools/debug/view_data.h"
 #include "tools/efsim/commands.h"
 
@@ -60,6 +62,7 @@ void view_command(const ViewArgs& a) {
 }
 
 void trace_command(const TraceArgs& a) {
+  planner::refuse_directory(a.out);  // before the episode runs: nothing is left behind
   const auto traced = debug::run_traced(a.run);
   const std::filesystem::path out(a.out);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -81,7 +84,8 @@ void register_debug_commands(CLI::App& app) {
     c->add_option("--env", args->run.env, "Environment VIS-DENSITY-BEHAVIOR, e.g. no-low-normal")
         ->capture_default_str();
     c->add_option("--seed", args->run.seed, "Episode seed (with --env fixes every random number)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(seed_number());
     c->add_option("--model", args->run.model, "Model file (JSON) for MODIA; default: the prior model");
     c->add_option("--policy", args->run.policy, "Ego policy: modia | always-go (ignores rivals, obeys the stop sign)")
         ->capture_default_str();
@@ -99,6 +103,8 @@ void register_debug_commands(CLI::App& app) {
     r->excludes(t);
     c->callback([args, t, r] {
       if (t->count() == 0 && r->count() == 0) throw CLI::RequiredError("--t or --rival");
+      if (t->count() && !(std::isfinite(args->t) && args->t >= 0))
+        throw std::invalid_argument("--t: must be a time in seconds >= 0, got " + t->as<std::string>());
       const auto steps = debug::read_trace(args->trace);
       if (r->count())
         std::cout << debug::explain_rival(steps, args->rival, args->trace);
