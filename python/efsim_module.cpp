@@ -233,8 +233,10 @@ PYBIND11_MODULE(_efsim, m) {
         return planner::make_stop_uncontrolled(params_json.empty() ? planner::StopUncontrolledParams{}
                                                                    : planner::load_params_file(params_json));
       }, py::arg("params_file") = "", "The paper's stop-uncontrolled prior POMDP (params from a JSON file if given).");
-  m.def("load_pomdp", &planner::read_pomdp_file, py::arg("path"), "Reads a Cassandra .pomdp file.");
-  m.def("parse_pomdp", &planner::parse_pomdp, py::arg("text"), py::arg("source_name") = "<string>");
+  m.def("load_pomdp", [](const std::string& path) { return planner::read_pomdp_file(path); }, py::arg("path"),
+        "Reads a Cassandra .pomdp file.");
+  m.def("parse_pomdp", [](const std::string& text, const std::string& source) { return planner::parse_pomdp(text, source); },
+        py::arg("text"), py::arg("source_name") = "<string>");
 
   py::class_<planner::QmdpPolicy>(m, "QmdpPolicy", "QMDP alpha vectors (one per action).")
       .def_property_readonly("alpha", [](const planner::QmdpPolicy& p) {

@@ -44,7 +44,9 @@ TEST_CASE("hostile cli: --out naming an existing directory leaves nothing behind
   TempDir dir;
   write_text(dir / "t.pomdp", kTiger);
   write_hist(dir.path, "no-low-normal");
-  const auto learned = run_efsim("learn --histories " + q(dir.path) + " --env no-low-normal --out " + q(dir / "m.json"));
+  // The hand-made history has no belief states: count its observations.
+  const auto learned = run_efsim("learn --histories " + q(dir.path) + " --env no-low-normal --count observation --out " +
+                                 q(dir / "m.json"));
   REQUIRE(learned.status == 0);
   fs::create_directories(dir / "taken");
   const std::string taken = (dir / "taken").string();

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <sstream>
+#include <vector>
 
 #include "planner/environment.h"
 #include "tests/cli/cli_runner.h"
@@ -39,12 +40,28 @@ TEST_CASE("results: paper_* columns only for the paper's holdout") {
   write_results(c, t, dir.path);
   std::istringstream csv(read_text(dir / "table1.csv"));
   std::string line;
-  std::getline(csv, line);  // header
+  const auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::string cell;
+    std::istringstream in(l);
+    while (std::getline(in, cell, ',')) f.push_back(cell);
+    if (!l.empty() && l.back() == ',') f.emplace_back();
+    return f;
+  };
+  std::getline(csv, line);  // header: which columns are the paper's
+  const std::vector<std::string> header = split(line);
+  std::vector<std::size_t> paper_cols;
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i].rfind("paper_", 0) == 0) paper_cols.push_back(i);
+  REQUIRE(paper_cols.size() == 6);
   int paper_rows = 0, rows = 0;
   while (std::getline(csv, line)) {
     if (line.rfind("all,", 0) == 0) continue;
     ++rows;
-    const bool empty_paper = line.size() >= 6 && line.substr(line.size() - 6) == ",,,,,,";
+    const std::vector<std::string> f = split(line);
+    REQUIRE(f.size() == header.size());
+    bool empty_paper = true;
+    for (const std::size_t i : paper_cols) empty_paper = empty_paper && f[i].empty();
     CAPTURE(line);
     if (line.rfind("no-low-normal,explicit", 0) == 0) {
       CHECK(!empty_paper);  // the paper has an explicit-training row

@@ -124,8 +124,9 @@ void add_render(CLI::App& app) {
     // A folder this run creates is removed again if the run fails (issue 10:
     // `--at 1000` left an empty one).
     std::error_code ec;
-    const bool existed = std::filesystem::exists(a->out, ec);
-    std::filesystem::create_directories(a->out);
+    // --video alone writes no folder (a->out empty).
+    const bool existed = a->out.empty() || std::filesystem::exists(a->out, ec);
+    if (!a->out.empty()) std::filesystem::create_directories(a->out);
     struct RemoveIfFailed {
       std::filesystem::path dir;
       bool armed;
