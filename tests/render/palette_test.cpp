@@ -67,9 +67,13 @@ TEST_CASE("palette: the seven Okabe-Ito colours, one meaning each") {
 }
 
 TEST_CASE("palette: the category colours stay apart under simulated colour blindness") {
-  for (const auto& [name, m] : std::vector<std::pair<const char*, M3>>{
+  for (const auto& vision : std::vector<std::pair<const char*, M3>>{
            {"normal vision", kIdentity}, {"protanopia", kProtanopia},
            {"deuteranopia", kDeuteranopia}, {"tritanopia", kTritanopia}}) {
+    // Not a structured binding: INFO captures `name` in a lambda, which
+    // clang 14 refuses for bindings.
+    const char* name = vision.first;
+    const M3& m = vision.second;
     double closest = 1e9;
     std::string pair;
     for (std::size_t i = 0; i < kChromatic.size(); ++i)
