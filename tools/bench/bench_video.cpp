@@ -18,6 +18,7 @@
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
 #include "render/scene_renderer.h"
+#include "tools/bench/bench_scene.h"
 #include "render/video.h"
 #include "tools/experiment/episode_frames.h"
 #include "worlds/world_file.h"
@@ -26,32 +27,7 @@ namespace {
 
 using namespace efsim;
 
-sim::StaticScene scene() {
-  sim::StaticScene s;
-  s.lanes.push_back({{{-60, -1.75}, {60, -1.75}}, 3.5});
-  s.lanes.push_back({{{60, 1.75}, {-60, 1.75}}, 3.5});
-  s.lanes.push_back({{{1.75, -60}, {1.75, -3.5}}, 3.5});
-  s.lanes.push_back({{{-1.75, -3.5}, {-1.75, -60}}, 3.5});
-  s.stop_line_a = {0, -4};
-  s.stop_line_b = {3.5, -4};
-  s.junction = {{{0, 0}, 0}, 7, 7};
-  for (int k = 0; k < 8; ++k) {
-    sim::BodySnapshot car;
-    car.role = sim::BodyRole::parked_car;
-    car.box = {{{-8.0 - 6 * k, -5.5}, 0}, 4.5, 1.8};
-    s.occluders.push_back(car);
-  }
-  for (double x : {-20.0, 20.0}) {
-    sim::BodySnapshot b;
-    b.role = sim::BodyRole::building;
-    b.box = {{{x, -18}, 0}, 20, 16};
-    b.height = 10;
-    s.occluders.push_back(b);
-  }
-  s.ego_route = {{1.75, -40}, {1.75, -4}, {0, 1.75}, {-40, 1.75}};
-  s.extent = 50;
-  return s;
-}
+using bench::scene;
 
 // The snapshot at step k (t = 0.05 k).
 sim::Snapshot snapshot(int k) {
