@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <utility>
 #include <system_error>
 #include <unordered_map>
 
@@ -24,15 +25,26 @@ std::uint64_t parse_u64(const std::string& s, const std::string& whole) {
   return v;
 }
 
-// Fixed formatting: the same number always gives the same bytes.
-std::string num(double v, int digits = 6) {
+// Fixed formatting: the same number always gives the same bytes. NaN is
+// refused (the CSV readers refuse it: render/episode_plots.h,
+// tools/experiment/trial_csv.h), naming the file and the field; a value that
+// prints as zero is written without its sign ("-0.0000" -> "0.0000").
+std::string num(double v, int digits, const char* file, const char* field) {
+  if (std::isnan(v)) throw std::invalid_argument(std::string(file) + ": cannot write " + field + " = nan");
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (std::isnan(v)) return "nan";
-  char buf[64];
+  char buf[400];  // %.6f of 1e300 is 308 characters
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   std::string s = buf;
-  if (s == "-0.000000") s = "0.000000";
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   return s;
+}
+
+// Step times with 2 decimals (the 0.05 s steps of the shipped worlds) when
+// that is exact to 1e-9, else with 6: a world with dt_s = 0.001 would
+// otherwise write repeated times, which the trace.csv reader refuses.
+std::string time_num(double t) {
+  const double scaled = t * 100;
+  return num(t, std::abs(scaled - std::round(scaled)) < 1e-7 ? 2 : 6, "trace.csv", "t");
 }
 
 }  // namespace
@@ -79,6 +91,14 @@ std::string episode_json(const EpisodeResult& r, const std::string& world, const
   j["policy"] = ego_policy_name(policy);
   j["outcome"] = outcome_name(r.outcome);
   auto& m = j["metrics"];
+  // JSON has no inf/nan (nlohmann would write null silently): min_distance is
+  // null when no rival was ever seen (inf), and any other non-finite metric
+  // is refused here rather than written as something else.
+  for (const auto& [name, v] : {std::pair{"collision_risk", r.metrics.collision_risk}, {"discomfort", r.metrics.discomfort},
+                                {"time_taken", r.metrics.time_taken}, {"total_time", r.metrics.total_time},
+                                {"min_ttc", r.metrics.min_ttc}, {"min_pet", r.metrics.min_pet}})
+    if (!std::isfinite(v)) throw std::invalid_argument(std::string("episode.json: cannot write metrics.") + name + " = " + std::to_string(v));
+  if (std::isnan(r.metrics.min_distance)) throw std::invalid_argument("episode.json: cannot write metrics.min_distance = nan");
   const auto finite = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
   m["min_distance"] = finite(r.metrics.min_distance);
   m["collision_risk"] = r.metrics.collision_risk;
@@ -96,10 +116,11 @@ std::string trace_csv(const EpisodeResult& r) {
   std::string out = "t,x,y,yaw,speed,accel,ego_pos,action,visibility,num_dcs,nearest_rival_distance\n";
   static const char* pos[] = {"before", "at", "inside", "after"};
   for (const auto& row : r.trace) {
-    out += num(row.t, 2) + "," + num(row.x, 4) + "," + num(row.y, 4) + "," + num(row.yaw, 4) + "," +
-           num(row.speed, 4) + "," + num(row.accel, 4) + "," + pos[static_cast<int>(row.ego_pos)] + "," +
-           planner::action_name(row.action) + "," + num(row.visibility, 4) + "," + std::to_string(row.num_dcs) +
-           "," + num(row.nearest_rival_distance, 4) + "\n";
+    const auto f = [](double v, const char* field) { return num(v, 4, "trace.csv", field); };
+    out += time_num(row.t) + "," + f(row.x, "x") + "," + f(row.y, "y") + "," + f(row.yaw, "yaw") + "," +
+           f(row.speed, "speed") + "," + f(row.accel, "accel") + "," + pos[static_cast<int>(row.ego_pos)] + "," +
+           planner::action_name(row.action) + "," + f(row.visibility, "visibility") + "," + std::to_string(row.num_dcs) +
+           "," + f(row.nearest_rival_distance, "nearest_rival_distance") + "\n";
   }
   return out;
 }
@@ -109,11 +130,13 @@ std::string metrics_csv_header() {
 }
 
 std::string metrics_csv_row(const EpisodeResult& r) {
+  const auto f = [](double v, int digits, const char* field) { return num(v, digits, "metrics.csv", field); };
   return r.env + "," + std::to_string(r.seed) + "," + outcome_name(r.outcome) + "," +
-         num(r.metrics.min_distance) + "," + num(r.metrics.collision_risk) + "," + num(r.metrics.discomfort) +
-         "," + num(r.metrics.time_taken, 2) + "," + num(r.metrics.total_time, 2) + "," +
-         std::to_string(r.metrics.collisions) + "," + num(r.metrics.min_ttc, 3) + "," + num(r.metrics.min_pet, 3) +
-         "," + std::to_string(r.metrics.conflict_rivals) + "\n";
+         f(r.metrics.min_distance, 6, "min_distance") + "," + f(r.metrics.collision_risk, 6, "collision_risk") + "," +
+         f(r.metrics.discomfort, 6, "discomfort") + "," + f(r.metrics.time_taken, 2, "time_taken") + "," +
+         f(r.metrics.total_time, 2, "total_time") + "," + std::to_string(r.metrics.collisions) + "," +
+         f(r.metrics.min_ttc, 3, "min_ttc") + "," + f(r.metrics.min_pet, 3, "min_pet") + "," +
+         std::to_string(r.metrics.conflict_rivals) + "\n";
 }
 
 std::string metrics_csv(std::span<const EpisodeResult> results) {

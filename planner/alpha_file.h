@@ -7,7 +7,9 @@
 
 namespace efsim::planner {
 
-std::string alpha_to_text(const QmdpPolicy& policy);  // values printed with %.17g
+// Values printed with %.17g; a non-finite value throws std::invalid_argument
+// ".alpha: cannot write the non-finite value inf (vector A, state S)".
+std::string alpha_to_text(const QmdpPolicy& policy);
 void write_alpha_file(const std::string& path, const QmdpPolicy& policy);  // atomic: tmp + rename
 
 }  // namespace efsim::planner

@@ -3,11 +3,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/alpha_file.h"
 #include "planner/history_io.h"
 #include "planner/model_file.h"
 #include "planner/pomdp_file.h"
@@ -74,4 +77,37 @@ TEST_CASE("writer round trip: model files, and a non-finite number is refused by
   m.params.reward_goal = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_WITH_AS(model_to_json_text(m), "model file: cannot write params.reward_goal = nan (not finite)",
                        std::invalid_argument);
+}
+
+TEST_CASE("writer round trip: .alpha values are printed round-trippably; a non-finite value is refused") {
+  QmdpPolicy p;
+  p.alpha = {{-0.0, std::numeric_limits<double>::denorm_min(), -1e300, 0.1 + 0.2}, {}};
+  const std::string text = alpha_to_text(p);
+  // pomdp-solve's layout: action line, values line, blank line; strtod gives the same doubles.
+  std::istringstream in(text);
+  std::string action, values, blank;
+  REQUIRE(std::getline(in, action));
+  REQUIRE(std::getline(in, values));
+  std::istringstream vs(values);
+  for (double want : p.alpha[0]) {
+    std::string tok;
+    REQUIRE(vs >> tok);
+    CHECK(std::strtod(tok.c_str(), nullptr) == want);
+  }
+  CHECK(text.find("\n1\n\n\n") != std::string::npos);  // an empty vector: an empty line
+  p.alpha[0][2] = -std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH_AS(alpha_to_text(p), ".alpha: cannot write the non-finite value -inf (vector 0, state 2)",
+                       std::invalid_argument);
+}
+
+TEST_CASE("writer round trip: --params JSON from a model file's params with edge values") {
+  StopUncontrolledParams p;
+  p.reward_goal = std::numeric_limits<double>::denorm_min();
+  p.reward_collision = -1e300;
+  ModelFile m = ModelFile::learned("e", TransitionCounts{}, 2000, p);
+  const auto j = nlohmann::json::parse(model_to_json_text(m));
+  const auto back = params_from_json_text(j["params"].dump(), "p.json");
+  CHECK(back.reward_goal == p.reward_goal);
+  CHECK(back.reward_collision == -1e300);
+  CHECK(same_params(back, p));
 }

@@ -2,6 +2,7 @@
 #include "tools/debug/trace.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +12,23 @@ namespace {
 
 using planner::Action;
 using planner::DecisionReason;
+
+// JSON has no inf/nan and nlohmann writes them as null, which the reader
+// refuses ("is not a number"): the writer refuses them first, naming the field.
+void require_finite(const nlohmann::ordered_json& j, const std::string& path) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    throw std::invalid_argument(std::string("trace: cannot write the non-finite number ") +
+                                (std::isnan(j.get<double>()) ? "nan" : j.get<double>() > 0 ? "inf" : "-inf") + " at '" + path + "'");
+  if (j.is_object())
+    for (const auto& [k, v] : j.items()) require_finite(v, path.empty() ? k : path + "." + k);
+  if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i) require_finite(j[i], path + "[" + std::to_string(i) + "]");
+}
+
+std::string dump_finite(const nlohmann::ordered_json& j) {
+  require_finite(j, "");
+  return j.dump();
+}
 
 const char* position_name(planner::Position p) {
   return planner::stop_uncontrolled_space().factor(0).values.at(static_cast<std::size_t>(p)).c_str();
@@ -309,7 +327,7 @@ std::string trace_header_line(const TraceHeader& h) {
   out["dt"] = h.dt;
   out["stop_hold_s"] = h.stop_hold_s;
   out["geometry"] = g;
-  return out.dump();
+  return dump_finite(out);
 }
 
 std::string trace_text(const Trace& t) {
@@ -470,7 +488,7 @@ nlohmann::ordered_json to_json(const TraceStep& s) {
   return out;
 }
 
-std::string trace_line(const TraceStep& s) { return to_json(s).dump(); }
+std::string trace_line(const TraceStep& s) { return dump_finite(to_json(s)); }
 
 std::string TraceRecorder::jsonl() const {
   std::string out;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace efsim::experiment {
 
@@ -20,6 +21,13 @@ std::string format_double(double x) {
 }
 
 std::string metrics_csv_fields(const TrialMetrics& m) {
+  // parse_metrics_fields refuses nan (a cached stage must read back exactly).
+  for (const auto& [name, v] : {std::pair{"min_distance", m.min_distance}, {"collision_risk", m.collision_risk},
+                                {"discomfort", m.discomfort}, {"time_taken", m.time_taken}, {"total_time", m.total_time},
+                                {"min_ttc", m.min_ttc}, {"min_pet", m.min_pet}})
+    if (std::isnan(v)) throw std::invalid_argument(std::string("trial metrics: cannot write ") + name + " = nan");
+  if (m.outcome.empty() || m.outcome.find_first_of(",\n\r") != std::string::npos)
+    throw std::invalid_argument("trial metrics: cannot write the outcome '" + m.outcome + "' (empty, or a comma or line break)");
   return m.outcome + "," + std::to_string(m.collisions) + "," + format_double(m.min_distance) + "," +
          format_double(m.collision_risk) + "," + format_double(m.discomfort) + "," +
          format_double(m.time_taken) + "," + format_double(m.total_time) + "," + format_double(m.min_ttc) + "," +
@@ -49,7 +57,10 @@ TrialMetrics parse_metrics_fields(const std::vector<std::string>& f, std::size_t
   };
   TrialMetrics m;
   m.outcome = f[first];
-  m.collisions = static_cast<int>(num(1));
+  const double collisions = num(1);
+  if (!(collisions >= 0 && collisions <= 1e9 && collisions == std::floor(collisions)))
+    throw fail("bad collision count '" + f[first + 1] + "' (want a whole number from 0 to 1e9)");
+  m.collisions = static_cast<int>(collisions);
   m.min_distance = num(2);
   m.collision_risk = num(3);
   m.discomfort = num(4);
