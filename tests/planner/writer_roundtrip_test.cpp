@@ -103,11 +103,11 @@ TEST_CASE("writer round trip: .alpha values are printed round-trippably; a non-f
 TEST_CASE("writer round trip: --params JSON from a model file's params with edge values") {
   StopUncontrolledParams p;
   p.reward_goal = std::numeric_limits<double>::denorm_min();
-  p.reward_collision = -1e300;
+  p.reward_crash = -1e300;
   ModelFile m = ModelFile::learned("e", TransitionCounts{}, 2000, p);
   const auto j = nlohmann::json::parse(model_to_json_text(m));
   const auto back = params_from_json_text(j["params"].dump(), "p.json");
   CHECK(back.reward_goal == p.reward_goal);
-  CHECK(back.reward_collision == -1e300);
+  CHECK(back.reward_crash == -1e300);
   CHECK(same_params(back, p));
 }
