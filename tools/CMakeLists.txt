@@ -8,8 +8,11 @@ endif()
 file(GLOB EFSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/efsim/*.cpp)
 add_executable(efsim ${EFSIM_CLI_SOURCES})
 target_link_libraries(efsim PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The data folder relative to the installed binary (not the configure-time
+# prefix), so an installed tree finds its worlds wherever it was installed.
+file(RELATIVE_PATH EFSIM_DATA_DIR_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/efsim/worlds)
 target_compile_definitions(efsim PRIVATE EFSIM_VERSION="${PROJECT_VERSION}" EFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  EFSIM_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/efsim/worlds")
+  EFSIM_DATA_DIR_FROM_BIN="${EFSIM_DATA_DIR_FROM_BIN}")
 foreach(lib efsim_planner efsim_sim efsim_agents efsim_worlds efsim_render efsim_experiment efsim_debug)
   if(TARGET ${lib})
     target_link_libraries(efsim PRIVATE ${lib})

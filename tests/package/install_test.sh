@@ -32,6 +32,21 @@ got = (outcome, float(min_distance), float(total_time), int(rows))
 if got != want:
     sys.exit(f"install_test: the consumer's episode {got} differs from efsim run's {want}")
 PY
+# The installed binary finds its worlds next to itself, not at the
+# configure-time prefix: move the prefix, run from an empty folder without
+# --world; the default world must be the moved tree's (episode.json names it)
+# and give the same episode.
+mv "$tmp/prefix" "$tmp/moved"
+mkdir "$tmp/elsewhere"
+(cd "$tmp/elsewhere" && "$tmp/moved/bin/efsim" run --env no-high-aggressive --seed 4 --out run >/dev/null)
+"$python" - "$tmp/elsewhere/run/episode.json" "$tmp/moved/share/efsim/worlds/t_intersection.xml" <<'PY'
+import json, sys
+world = json.load(open(sys.argv[1]))["world"]
+if world != sys.argv[2]:
+    sys.exit(f"install_test: the installed efsim's default world is {world}, want {sys.argv[2]}")
+PY
+cmp "$tmp/run/trace.csv" "$tmp/elsewhere/run/trace.csv" || { echo "install_test: the moved tree's run differs" >&2; exit 1; }
+mv "$tmp/moved" "$tmp/prefix"
 if [ "$module" = with-python ]; then
 py=$(find "$tmp/prefix" -name "_efsim*.so" | head -n 1)
 [ -n "$py" ] || { echo "install_test: the Python module is not installed" >&2; exit 1; }

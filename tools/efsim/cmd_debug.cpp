@@ -80,7 +80,7 @@ void register_debug_commands(CLI::App& app) {
     auto args = std::make_shared<TraceArgs>();
     auto* c = app.add_subcommand(
         "trace", "Run one episode (as 'efsim run') and write a per-step planner trace (JSON Lines) of every DC");
-    c->add_option("--world", args->run.world, "World file (XML, schema in worlds/README.md)")->capture_default_str();
+    auto* world = c->add_option("--world", args->run.world, "World file (XML, schema in worlds/README.md)")->capture_default_str();
     c->add_option("--env", args->run.env, "Environment VIS-DENSITY-BEHAVIOR, e.g. no-low-normal")
         ->capture_default_str();
     c->add_option("--seed", args->run.seed, "Episode seed (with --env fixes every random number)")
@@ -90,7 +90,10 @@ void register_debug_commands(CLI::App& app) {
     c->add_option("--policy", args->run.policy, "Ego policy: modia | always-go (ignores rivals, obeys the stop sign)")
         ->capture_default_str();
     c->add_option("--out", args->out, "Trace file to write (JSON Lines, one object per planner step)")->required();
-    c->callback([args] { trace_command(*args); });
+    c->callback([args, world] {
+      if (!world->count()) args->run.world = shipped_world_file("t_intersection.xml");
+      trace_command(*args);
+    });
   }
   {
     auto args = std::make_shared<ExplainArgs>();
@@ -131,7 +134,10 @@ void register_debug_commands(CLI::App& app) {
     }
     c->add_option("--label", args->labels, "A name for each run, in --trace order (default: the trace's file name)");
     c->add_option("--out", args->out, "HTML file to write")->required();
-    c->callback([args] { view_command(*args); });
+    c->callback([args, world] {
+      if (!world->count()) args->run.world = shipped_world_file("t_intersection.xml");
+      view_command(*args);
+    });
   }
 }
 

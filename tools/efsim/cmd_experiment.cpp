@@ -32,14 +32,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The shipped protocol: ./worlds/table1.xml when run from a checkout, else
-// the source tree this binary was built from, else the installed copy.
-std::string default_config() {
-  for (const std::string& p : {std::string("worlds/table1.xml"), std::string(EFSIM_SOURCE_DIR) + "/worlds/table1.xml",
-                              std::string(EFSIM_DATA_DIR) + "/table1.xml"})
-    if (fs::exists(p)) return p;
-  return "worlds/table1.xml";  // absent: the loader's error names it
-}
+// The shipped protocol (shipped_world_file: ./worlds, else the installed
+// data folder next to the executable, else the source tree).
+std::string default_config() { return shipped_world_file("table1.xml"); }
 
 // The report's sample-episode pictures: top-down frames every 2 s with the
 // route and each decision component's badge.

@@ -227,20 +227,23 @@ void register_world_commands(CLI::App& app) {
   {
     auto args = std::make_shared<RunArgs>();
     auto* c = app.add_subcommand("run", "Run one closed-loop episode; write OUT/episode.json and OUT/trace.csv");
-    c->add_option("--world", args->world, "World file (XML, schema in worlds/README.md)")->capture_default_str();
+    auto* world = c->add_option("--world", args->world, "World file (XML, schema in worlds/README.md)")->capture_default_str();
     c->add_option("--env", args->env, "Environment VIS-DENSITY-BEHAVIOR, e.g. no-low-normal")->capture_default_str();
     c->add_option("--seed", args->seed, "Episode seed (with --env fixes every random number)")->capture_default_str()->check(seed_number());
     c->add_option("--model", args->model, "Model file (JSON) for MODIA; default: the prior model");
     c->add_option("--policy", args->policy, "Ego policy: modia | always-go (ignores rivals, obeys the stop sign)")
         ->capture_default_str();
     c->add_option("--out", args->out, "Output folder (created)")->required();
-    c->callback([args] { run_command(*args); });
+    c->callback([args, world] {
+      if (!world->count()) args->world = shipped_world_file("t_intersection.xml");
+      run_command(*args);
+    });
   }
   {
     auto args = std::make_shared<GenerateArgs>();
     auto* c = app.add_subcommand(
         "generate", "Run many episodes in parallel; write OUT/<env>.hist histories and OUT/metrics.csv");
-    c->add_option("--world", args->world, "World file (XML)")->capture_default_str();
+    auto* world = c->add_option("--world", args->world, "World file (XML)")->capture_default_str();
     c->add_option("--env", args->env, "Environment name, comma list, or 'all' (the 18)")->capture_default_str();
     c->add_option("--seeds", args->seeds, "Seeds: A..B (inclusive) or A,B,C")->capture_default_str();
     c->add_option("--model", args->model, "Model file (JSON) for MODIA; default: the prior model");
@@ -252,7 +255,10 @@ void register_world_commands(CLI::App& app) {
         ->capture_default_str()
         ->check(whole_number(1));
     c->add_option("--out", args->out, "Output folder (created)")->required();
-    c->callback([args] { generate_command(*args); });
+    c->callback([args, world] {
+      if (!world->count()) args->world = shipped_world_file("t_intersection.xml");
+      generate_command(*args);
+    });
   }
 }
 

@@ -56,6 +56,12 @@ struct ExitError : std::runtime_error {
   int status;
 };
 
+// A shipped file of worlds/ (t_intersection.xml, table1.xml): ./worlds/NAME
+// when run from a checkout, else the installed data folder next to the
+// executable (EXE_DIR/../share/efsim/worlds/NAME), else the source tree's;
+// "worlds/NAME" when none exists (the loader's error then names it).
+std::string shipped_world_file(const std::string& name);
+
 void register_model_commands(CLI::App& app);       // model export|solve|info
 void register_learning_commands(CLI::App& app);    // learn, filter
 void register_world_commands(CLI::App& app);       // run, generate
