@@ -65,12 +65,7 @@ Leader leader_ahead(const Ego& ego, int ego_id, const Traffic& traffic, const Sc
   return best;
 }
 
-planner::ModiaConfig modia_config(const Scenario& sc) {
-  planner::ModiaConfig mc;
-  mc.drop_after_unseen_s = sc.modia.drop_after_unseen_s;
-  mc.stop_hold_s = sc.modia.stop_hold_s;
-  return mc;
-}
+planner::ModiaConfig modia_config(const Scenario& sc) { return sc.modia; }
 
 }  // namespace
 

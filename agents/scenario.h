@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/modia_config.h"
 #include "sim/geometry.h"
 #include "sim/snapshot.h"
 
@@ -118,16 +119,8 @@ struct EpisodeSettings {
   double goal_radius_m = 4;
 };
 
-struct ModiaSettings {
-  double drop_after_unseen_s = 1.0;
-  double stop_hold_s = 1.5;
-  // The planner's step: every decision_period_s (a whole multiple of
-  // <episode dt_s>) MODIA senses, updates its beliefs and chooses an action,
-  // the ego holds that action in between, and the history records one step.
-  // 0 means "every simulation step" (dt_s; the paper's 20 Hz). The learned
-  // model then describes the same step the planner uses (issue 9).
-  double decision_period_s = 0;
-};
+// MODIA's settings are the planner's own (planner/modia_config.h).
+using ModiaSettings = planner::ModiaConfig;
 
 // Simulation steps per planner step: round(decision_period_s / dt_s), 1 when
 // decision_period_s is 0. Throws std::invalid_argument when the period is not

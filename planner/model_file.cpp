@@ -26,38 +26,14 @@ constexpr const char* kFormat = "efsim-model";
 constexpr int kVersion = 1;
 constexpr double kRowTolerance = 1e-9;
 
-struct ParamField {
-  const char* name;
-  double StopUncontrolledParams::*member;
-};
-constexpr ParamField kParamFields[] = {
-    {"discount", &StopUncontrolledParams::discount},
-    {"pos_stays", &StopUncontrolledParams::pos_stays},
-    {"pos_stays_edge", &StopUncontrolledParams::pos_stays_edge},
-    {"blocking_changes", &StopUncontrolledParams::blocking_changes},
-    {"aggressiveness_changes", &StopUncontrolledParams::aggressiveness_changes},
-    {"clr_line_of_sight_changes", &StopUncontrolledParams::clr_line_of_sight_changes},
-    {"obs_p_ego_pos", &StopUncontrolledParams::obs_p_ego_pos},
-    {"obs_p_rival_pos", &StopUncontrolledParams::obs_p_rival_pos},
-    {"obs_p_blocking", &StopUncontrolledParams::obs_p_blocking},
-    {"obs_p_aggressiveness", &StopUncontrolledParams::obs_p_aggressiveness},
-    {"obs_p_line_of_sight", &StopUncontrolledParams::obs_p_line_of_sight},
-    {"reward_stop", &StopUncontrolledParams::reward_stop},
-    {"reward_edge", &StopUncontrolledParams::reward_edge},
-    {"reward_go", &StopUncontrolledParams::reward_go},
-    {"reward_goal", &StopUncontrolledParams::reward_goal},
-    {"reward_crash", &StopUncontrolledParams::reward_crash},
-    {"reward_blocking_not_stop", &StopUncontrolledParams::reward_blocking_not_stop},
-    {"reward_edge_occluded", &StopUncontrolledParams::reward_edge_occluded},
-};
 
 ojson params_to_json(const StopUncontrolledParams& p) {
   ojson j = ojson::object();
-  for (const auto& f : kParamFields) {
-    if (!std::isfinite(p.*(f.member)))
+  for (const auto& f : kStopUncontrolledParams) {
+    if (!std::isfinite(f.get(p)))
       throw std::invalid_argument(std::string("model file: cannot write params.") + f.name + " = " +
-                                  std::to_string(p.*(f.member)) + " (not finite)");
-    j[f.name] = p.*(f.member);
+                                  std::to_string(f.get(p)) + " (not finite)");
+    j[f.name] = f.get(p);
   }
   return j;
 }
@@ -108,9 +84,9 @@ class Reader {
     StopUncontrolledParams p;
     for (const auto& [key, value] : j.items()) {
       bool known = false;
-      for (const auto& f : kParamFields)
+      for (const auto& f : kStopUncontrolledParams)
         if (key == f.name) {
-          p.*(f.member) = num(value, "params." + key);
+          f.set(p, num(value, "params." + key));
           known = true;
         }
       if (!known) fail("params", "unknown key '" + key + "'");
@@ -135,8 +111,8 @@ std::string row_label(int s, int a) {
 }  // namespace
 
 bool same_params(const StopUncontrolledParams& a, const StopUncontrolledParams& b) {
-  for (const auto& f : kParamFields)
-    if (a.*(f.member) != b.*(f.member)) return false;
+  for (const auto& f : kStopUncontrolledParams)
+    if (f.get(a) != f.get(b)) return false;
   return true;
 }
 

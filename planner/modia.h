@@ -8,16 +8,12 @@
 #include <vector>
 
 #include "planner/belief.h"
+#include "planner/modia_config.h"
 #include "planner/pomdp.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
 
 namespace efsim::planner {
-
-struct ModiaConfig {
-  double drop_after_unseen_s = 1.0;  // a DC whose rival is unseen this long is dropped
-  double stop_hold_s = 1.5;          // full stop at the line before anything but stop
-};
 
 // The stop-sign rule as a pure function: `stopped_at_line_s` is how long the
 // ego has stood still at the stop line (0 when moving or elsewhere).

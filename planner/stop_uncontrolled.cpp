@@ -56,28 +56,6 @@ const FactoredSpace& stop_uncontrolled_space() {
 
 namespace {
 
-// Every field with its JSON key, so validate/to_json/from_json share one list.
-template <class P, class F>
-void for_each_field(P& p, F&& f) {
-  f("discount", p.discount);
-  f("pos_stays", p.pos_stays);
-  f("pos_stays_edge", p.pos_stays_edge);
-  f("blocking_changes", p.blocking_changes);
-  f("aggressiveness_changes", p.aggressiveness_changes);
-  f("clr_line_of_sight_changes", p.clr_line_of_sight_changes);
-  f("obs_p_ego_pos", p.obs_p_ego_pos);
-  f("obs_p_rival_pos", p.obs_p_rival_pos);
-  f("obs_p_blocking", p.obs_p_blocking);
-  f("obs_p_aggressiveness", p.obs_p_aggressiveness);
-  f("obs_p_line_of_sight", p.obs_p_line_of_sight);
-  f("reward_stop", p.reward_stop);
-  f("reward_edge", p.reward_edge);
-  f("reward_go", p.reward_go);
-  f("reward_goal", p.reward_goal);
-  f("reward_crash", p.reward_crash);
-  f("reward_blocking_not_stop", p.reward_blocking_not_stop);
-  f("reward_edge_occluded", p.reward_edge_occluded);
-}
 
 // Position factor term (ego under edge/go, or rival): stays with p_stay, one
 // step forward with 1-p_stay, "after" absorbing.
@@ -151,29 +129,13 @@ SparseRows normalized_rows(std::vector<std::vector<double>> rows, const char* wh
 }  // namespace
 
 void StopUncontrolledParams::validate() const {
-  for_each_field(*this, [](const char* key, const double& v) {
-    if (!std::isfinite(v))
-      throw std::invalid_argument(std::string("params: ") + key + ": not a finite number");
-  });
-  if (discount < 0 || discount >= 1)
-    throw std::invalid_argument("params: discount: " + std::to_string(discount) +
-                                " outside [0,1)");
-  const std::pair<const char*, double> probs[] = {
-      {"pos_stays", pos_stays},
-      {"pos_stays_edge", pos_stays_edge},
-      {"blocking_changes", blocking_changes},
-      {"aggressiveness_changes", aggressiveness_changes},
-      {"clr_line_of_sight_changes", clr_line_of_sight_changes},
-      {"obs_p_ego_pos", obs_p_ego_pos},
-      {"obs_p_rival_pos", obs_p_rival_pos},
-      {"obs_p_blocking", obs_p_blocking},
-      {"obs_p_aggressiveness", obs_p_aggressiveness},
-      {"obs_p_line_of_sight", obs_p_line_of_sight},
-  };
-  for (const auto& [key, v] : probs)
-    if (v < 0 || v > 1)
-      throw std::invalid_argument(std::string("params: ") + key + ": " + std::to_string(v) +
-                                  " outside [0,1]");
+  for (const auto& p : kStopUncontrolledParams) {
+    const double v = p.get(*this);
+    if (!std::isfinite(v)) throw std::invalid_argument(std::string("params: ") + p.name + ": not a finite number");
+    if (!p.in_range(v))
+      throw std::invalid_argument(std::string("params: ") + p.name + ": " + std::to_string(v) + " outside [" +
+                                  param_number(p.lo) + "," + param_number(p.hi) + (p.upper_open ? ")" : "]"));
+  }
 }
 
 Pomdp make_stop_uncontrolled(const StopUncontrolledParams& params) {
@@ -209,7 +171,7 @@ Pomdp make_stop_uncontrolled(const StopUncontrolledParams& params) {
 
 void to_json(nlohmann::json& j, const StopUncontrolledParams& p) {
   j = nlohmann::json::object();
-  for_each_field(p, [&](const char* key, const double& v) { j[key] = v; });
+  for (const auto& f : kStopUncontrolledParams) j[f.name] = f.get(p);
 }
 
 void from_json(const nlohmann::json& j, StopUncontrolledParams& p) {
@@ -217,13 +179,13 @@ void from_json(const nlohmann::json& j, StopUncontrolledParams& p) {
   StopUncontrolledParams out;
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool known = false;
-    for_each_field(out, [&](const char* key, double& v) {
-      if (it.key() != key) return;
+    for (const auto& f : kStopUncontrolledParams) {
+      if (it.key() != f.name) continue;
       known = true;
       if (!it.value().is_number())
-        throw std::invalid_argument(std::string("params: ") + key + ": want a number");
-      v = it.value().get<double>();
-    });
+        throw std::invalid_argument(std::string("params: ") + f.name + ": want a number");
+      f.set(out, it.value().get<double>());
+    }
     if (!known) throw std::invalid_argument("params: unknown key '" + it.key() + "'");
   }
   out.validate();

@@ -7,6 +7,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "planner/factored_space.h"
+#include "planner/param_table.h"
 #include "planner/pomdp.h"
 
 namespace efsim::planner {
@@ -37,8 +38,9 @@ inline constexpr int kNumStates = 192;
 // rival_aggressiveness, clr_line_of_sight).
 const FactoredSpace& stop_uncontrolled_space();
 
-// Every parameter of the prior model, SPEC defaults. Readable from JSON
-// (model files carry them) so a user can change them.
+// Every parameter of the prior model, SPEC defaults (the defaults are these
+// initializers; names, ranges and meanings are kStopUncontrolledParams below).
+// Readable from JSON (model files carry them) so a user can change them.
 struct StopUncontrolledParams {
   double discount = 0.95;
   double pos_stays = 0.80;
@@ -52,11 +54,38 @@ struct StopUncontrolledParams {
   double obs_p_aggressiveness = 0.55;
   double obs_p_line_of_sight = 0.55;
   double reward_stop = -100, reward_edge = -1, reward_go = 0;
-  double reward_goal = 3000;       // ego after and go
-  double reward_crash = -20000;    // ego = rival = inside, blocking
+  double reward_goal = 3000;
+  double reward_crash = -20000;
   double reward_blocking_not_stop = -100;
   double reward_edge_occluded = 50;
-  void validate() const;           // throws std::invalid_argument naming the field
+  // Throws std::invalid_argument "params: KEY: not a finite number" or
+  // "params: KEY: V outside [LO,HI]" (the table's range).
+  void validate() const;
+};
+
+// The one declaration of the prior-model parameters: JSON key (model files,
+// --params), member, range, meaning. validate(), to_json/from_json, the model
+// file reader/writer and `efsim model export --help` iterate it.
+using PriorParam = Param<StopUncontrolledParams>;
+inline constexpr PriorParam kStopUncontrolledParams[] = {
+    {"discount", &StopUncontrolledParams::discount, 0, 1, "", "discount factor γ", Lower::closed, true},
+    {"pos_stays", &StopUncontrolledParams::pos_stays, 0, 1, "", "P(a position stays) per step: the ego under go, a rival"},
+    {"pos_stays_edge", &StopUncontrolledParams::pos_stays_edge, 0, 1, "", "P(the ego's position stays) under edge"},
+    {"blocking_changes", &StopUncontrolledParams::blocking_changes, 0, 1, "", "P(rival_blocking flips) per step"},
+    {"aggressiveness_changes", &StopUncontrolledParams::aggressiveness_changes, 0, 1, "", "P(aggressiveness changes to a given other value) per step"},
+    {"clr_line_of_sight_changes", &StopUncontrolledParams::clr_line_of_sight_changes, 0, 1, "", "P(the line of sight clears) per step when the ego edges or goes at the line"},
+    {"obs_p_ego_pos", &StopUncontrolledParams::obs_p_ego_pos, 0, 1, "", "P(the ego's position is observed correctly)"},
+    {"obs_p_rival_pos", &StopUncontrolledParams::obs_p_rival_pos, 0, 1, "", "P(the rival's position is observed correctly)"},
+    {"obs_p_blocking", &StopUncontrolledParams::obs_p_blocking, 0, 1, "", "P(blocking is observed correctly)"},
+    {"obs_p_aggressiveness", &StopUncontrolledParams::obs_p_aggressiveness, 0, 1, "", "P(aggressiveness is observed correctly)"},
+    {"obs_p_line_of_sight", &StopUncontrolledParams::obs_p_line_of_sight, 0, 1, "", "P(the line of sight is observed correctly)"},
+    {"reward_stop", &StopUncontrolledParams::reward_stop, -kParamInf, kParamInf, "", "reward of stop, every step"},
+    {"reward_edge", &StopUncontrolledParams::reward_edge, -kParamInf, kParamInf, "", "reward of edge, every step"},
+    {"reward_go", &StopUncontrolledParams::reward_go, -kParamInf, kParamInf, "", "reward of go, every step"},
+    {"reward_goal", &StopUncontrolledParams::reward_goal, -kParamInf, kParamInf, "", "ego after and go"},
+    {"reward_crash", &StopUncontrolledParams::reward_crash, -kParamInf, kParamInf, "", "ego = rival = inside, blocking"},
+    {"reward_blocking_not_stop", &StopUncontrolledParams::reward_blocking_not_stop, -kParamInf, kParamInf, "", "a blocking rival and the ego does not stop"},
+    {"reward_edge_occluded", &StopUncontrolledParams::reward_edge_occluded, -kParamInf, kParamInf, "", "edge at the line with the line of sight blocked"},
 };
 
 // T, Z and R built from the parameters; state k is StateTuple::from_index(k),

@@ -43,11 +43,9 @@ void add_export(CLI::App& group) {
                                 "of the prior")
                     ->check(CLI::ExistingFile);
   cmd->add_option("--params", o->params,
-                  "JSON object of prior parameters (keys: discount, pos_stays, pos_stays_edge, "
-                  "blocking_changes, aggressiveness_changes, clr_line_of_sight_changes, obs_p_ego_pos, "
-                  "obs_p_rival_pos, obs_p_blocking, obs_p_aggressiveness, obs_p_line_of_sight, "
-                  "reward_stop, reward_edge, reward_go, reward_goal, reward_crash, "
-                  "reward_blocking_not_stop, reward_edge_occluded); missing keys keep the SPEC defaults")
+                  "JSON object of prior parameters (keys: " +
+                      planner::param_names(std::span(planner::kStopUncontrolledParams)) +
+                      "); missing keys keep the SPEC defaults")
       ->check(CLI::ExistingFile)
       ->excludes(model);
   cmd->add_option("--out", o->out, "Output .pomdp file (written atomically)")->required();
