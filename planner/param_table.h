@@ -17,7 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <span>
+#include <cstddef>
 #include <string>
 
 namespace efsim::planner {
@@ -82,9 +82,9 @@ std::string param_range(const Param<S>& p) {
 
 // A Markdown table: | attribute | default | range | unit | meaning |, the
 // defaults read from a value-initialized S.
-template <class S>
-std::string param_table_markdown(std::span<const Param<S>> table, const char* first_column = "attribute") {
-  const S defaults{};
+template <class S, std::size_t N>
+std::string param_table_markdown(const Param<S> (&table)[N], const char* first_column = "attribute") {
+  static const S defaults{};  // static: GCC 12 warns maybe-uninitialized through the member pointer
   std::string out = std::string("| ") + first_column + " | default | range | unit | meaning |\n|---|---|---|---|---|\n";
   for (const auto& p : table)
     out += std::string("| `") + p.name + "` | " + param_number(p.get(defaults)) + " | " + param_range(p) + " | " +
@@ -93,8 +93,8 @@ std::string param_table_markdown(std::span<const Param<S>> table, const char* fi
 }
 
 // The names, comma-separated (for --help text).
-template <class S>
-std::string param_names(std::span<const Param<S>> table) {
+template <class S, std::size_t N>
+std::string param_names(const Param<S> (&table)[N]) {
   std::string out;
   for (const auto& p : table) out += (out.empty() ? "" : ", ") + std::string(p.name);
   return out;

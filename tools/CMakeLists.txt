@@ -36,3 +36,10 @@ if(EFSIM_BUILD_BENCH)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   endforeach()
 endif()
+
+# worlds/README.md's parameter tables, generated from the settings tables
+# (issue 11 item 7); tests/worlds/params_doc_test.cpp fails when they are stale.
+add_executable(efsim_world_params_doc ${CMAKE_CURRENT_SOURCE_DIR}/doc/world_params_doc.cpp)
+target_link_libraries(efsim_world_params_doc PRIVATE efsim_worlds efsim_planner)
+add_custom_target(world_params_doc COMMAND efsim_world_params_doc ${PROJECT_SOURCE_DIR}/worlds/README.md
+                  COMMENT "worlds/README.md: parameter tables from agents/scenario_params.h")

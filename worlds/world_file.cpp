@@ -3,6 +3,8 @@
 // FILE:LINE, the element and the attribute.
 #include "worlds/world_file.h"
 
+#include "agents/scenario_params.h"
+
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -29,7 +31,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // and perception limits below also bound the derived sizes.
 constexpr double kMaxCoord = 1e4;                  // m
 constexpr double kMaxYaw = 2 * std::numbers::pi;   // rad
-constexpr double kMinDt = 1e-3, kMaxDt = 1.0;      // s: <episode dt_s>
 constexpr double kMaxSteps = 1e6;                  // max_time_s / dt_s
 constexpr double kMinSpacing = 0.05;               // m: <perception sample_spacing_m>, <routes arc_step>
 constexpr double kMaxSamplePoints = 1e5;           // through-lane length / sample_spacing_m
@@ -171,6 +172,16 @@ class Elem {
   std::string unit_;  // said after a range, e.g. " (radians)"
 };
 
+// Every attribute of a settings table (agents/scenario_params.h), in table
+// order, into `s` (absent attributes keep the struct default).
+template <class S, std::size_t N>
+void read_params(Elem& e, S& s, const planner::Param<S> (&table)[N]) {
+  for (const auto& p : table) {
+    if (p.whole) s.*p.whole = e.integer(p.name, s.*p.whole, p.lo, p.hi);
+    else s.*p.real = e.num(p.name, s.*p.real, p.lo, p.hi, p.lower == planner::Lower::open);
+  }
+}
+
 sim::OrientedBox read_box(Elem& e) {
   sim::OrientedBox b;
   b.pose.p = {e.coord("x"), e.coord("y")};
@@ -218,16 +229,8 @@ agents::RouteDesc read_route(Elem& e, const std::string& file, double arc_step) 
 
 void read_behavior(Elem& e, agents::BehaviorPreset& b) {
   b.name = e.text("name", "", true);
-  b.speed_min_kmh = e.length("speed_min_kmh", b.speed_min_kmh, 300);
-  b.speed_max_kmh = e.length("speed_max_kmh", b.speed_max_kmh, 300);
+  read_params(e, b, agents::kBehaviorParams);
   if (b.speed_max_kmh < b.speed_min_kmh) e.fail(e.tag() + " attribute 'speed_max_kmh': must be >= speed_min_kmh");
-  b.headway_s = e.nonneg("headway_s", b.headway_s, 60);
-  b.min_gap_m = e.nonneg("min_gap_m", b.min_gap_m, 100);
-  b.accel_mps2 = e.length("accel_mps2", b.accel_mps2, 20);
-  b.comfortable_braking_mps2 = e.length("comfortable_braking_mps2", b.comfortable_braking_mps2, 20);
-  b.max_braking_mps2 = e.length("max_braking_mps2", b.max_braking_mps2, 20);
-  b.reaction_delay_s = e.nonneg("reaction_delay_s", b.reaction_delay_s, 10);
-  b.accel_exponent = e.length("accel_exponent", b.accel_exponent, 20);
 }
 
 void read_world(Elem& root, const std::string& file, Scenario& sc) {
@@ -329,69 +332,21 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         xe.finish();
       }
     } else if (n == "traffic") {
-      auto& t = sc.traffic;
-      t.rival_length_m = e.length("rival_length_m", t.rival_length_m, 30);
-      t.rival_width_m = e.length("rival_width_m", t.rival_width_m, 10);
-      t.rival_height_m = e.length("rival_height_m", t.rival_height_m, 10);
-      t.spawn_clearance_m = e.nonneg("spawn_clearance_m", t.spawn_clearance_m, 100);
-      t.spawn_attempts = e.integer("spawn_attempts", t.spawn_attempts, 1, 1e6);
-      t.lookahead_m = e.length("lookahead_m", t.lookahead_m, 1000);
-      t.yield_ego_speed_mps = e.nonneg("yield_ego_speed_mps", t.yield_ego_speed_mps, 100);
+      read_params(e, sc.traffic, agents::kTrafficParams);
       e.finish();
     } else if (n == "perception") {
-      auto& p = sc.perception;
-      p.at_distance_m = e.nonneg("at_distance_m", p.at_distance_m, 1000);
-      p.ego_at_distance_m = e.nonneg("ego_at_distance_m", p.ego_at_distance_m, 100);
-      p.blocking_width_m = e.length("blocking_width_m", p.blocking_width_m, 100);
-      p.blocking_length_m = e.length("blocking_length_m", p.blocking_length_m, 100);
-      p.blocking_speed_gain_s = e.nonneg("blocking_speed_gain_s", p.blocking_speed_gain_s, 60);
-      p.cautious_max_kmh = e.nonneg("cautious_max_kmh", p.cautious_max_kmh, 300);
-      p.aggressive_min_kmh = e.nonneg("aggressive_min_kmh", p.aggressive_min_kmh, 300);
-      if (p.aggressive_min_kmh < p.cautious_max_kmh)
+      read_params(e, sc.perception, agents::kPerceptionParams);
+      if (sc.perception.aggressive_min_kmh < sc.perception.cautious_max_kmh)
         e.fail("<perception> attribute 'aggressive_min_kmh': must be >= cautious_max_kmh");
-      p.visibility_threshold = e.prob("visibility_threshold", p.visibility_threshold);
-      p.sensor_range_m = e.length("sensor_range_m", p.sensor_range_m, 1000);
-      p.sample_spacing_m = e.num("sample_spacing_m", p.sample_spacing_m, kMinSpacing, 100);
-      p.sample_range_m = e.length("sample_range_m", p.sample_range_m, 1000);
-      p.eye_forward_m = e.num("eye_forward_m", p.eye_forward_m, -10, 10);
-      p.eye_left_m = e.num("eye_left_m", p.eye_left_m, -10, 10);
-      p.eye_height_m = e.length("eye_height_m", p.eye_height_m, 10);
-      p.position_noise_m = e.nonneg("position_noise_m", p.position_noise_m, 100);
-      p.speed_noise_mps = e.nonneg("speed_noise_mps", p.speed_noise_mps, 100);
       e.finish();
     } else if (n == "ego") {
       auto& g = sc.ego;
       g.route = e.text("route", g.route);
-      g.start_before_line_m = e.nonneg("start_before_line_m", g.start_before_line_m, 1000);
-      g.start_speed_kmh = e.nonneg("start_speed_kmh", g.start_speed_kmh, 300);
-      g.go_speed_kmh = e.length("go_speed_kmh", g.go_speed_kmh, 300);
-      g.creep_speed_kmh = e.length("creep_speed_kmh", g.creep_speed_kmh, 300);
-      g.approach_braking_mps2 = e.length("approach_braking_mps2", g.approach_braking_mps2, 20);
-      g.speed_gain = e.length("speed_gain", g.speed_gain, 100);
-      g.stopped_speed_mps = e.length("stopped_speed_mps", g.stopped_speed_mps, 10);
-      g.stop_line_window_m = e.length("stop_line_window_m", g.stop_line_window_m, 100);
-      g.length_m = e.length("length_m", g.length_m, 30);
-      g.width_m = e.length("width_m", g.width_m, 10);
-      g.height_m = e.length("height_m", g.height_m, 10);
-      g.wheelbase_m = e.length("wheelbase_m", g.wheelbase_m, 20);
-      g.max_steer_rad = e.num("max_steer_rad", g.max_steer_rad, 0, 1.5, true);
-      g.max_steer_rate = e.length("max_steer_rate", g.max_steer_rate, 100);
-      g.max_accel_mps2 = e.length("max_accel_mps2", g.max_accel_mps2, 20);
-      g.max_braking_mps2 = e.length("max_braking_mps2", g.max_braking_mps2, 20);
-      g.lookahead_base_m = e.length("lookahead_base_m", g.lookahead_base_m, 100);
-      g.lookahead_gain_s = e.nonneg("lookahead_gain_s", g.lookahead_gain_s, 60);
-      g.follow_headway_s = e.nonneg("follow_headway_s", g.follow_headway_s, 60);
-      g.follow_min_gap_m = e.nonneg("follow_min_gap_m", g.follow_min_gap_m, 100);
-      g.follow_braking_mps2 = e.length("follow_braking_mps2", g.follow_braking_mps2, 20);
-      g.follow_heading_deg = e.num("follow_heading_deg", g.follow_heading_deg, 0, 90);
+      read_params(e, g, agents::kEgoParams);
       e.finish();
     } else if (n == "episode") {
       auto& p = sc.episode;
-      p.dt_s = e.num("dt_s", p.dt_s, kMinDt, kMaxDt);
-      p.max_time_s = e.length("max_time_s", p.max_time_s, 3600);
-      p.deadlock_speed_mps = e.nonneg("deadlock_speed_mps", p.deadlock_speed_mps, 10);
-      p.deadlock_time_s = e.length("deadlock_time_s", p.deadlock_time_s, 3600);
-      p.goal_radius_m = e.length("goal_radius_m", p.goal_radius_m, 100);
+      read_params(e, p, agents::kEpisodeParams);
       if (p.max_time_s / p.dt_s > kMaxSteps) {
         std::ostringstream msg;
         msg << "<episode>: max_time_s / dt_s = " << p.max_time_s << " / " << p.dt_s << " = "
@@ -400,9 +355,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       }
       e.finish();
     } else if (n == "modia") {
-      sc.modia.drop_after_unseen_s = e.nonneg("drop_after_unseen_s", sc.modia.drop_after_unseen_s, 3600);
-      sc.modia.stop_hold_s = e.nonneg("stop_hold_s", sc.modia.stop_hold_s, 3600);
-      sc.modia.decision_period_s = e.nonneg("decision_period_s", sc.modia.decision_period_s, 60);
+      read_params(e, sc.modia, planner::kModiaParams);
       modia_line = c->GetLineNum();
       e.finish();
     }

@@ -86,12 +86,12 @@ TEST_CASE("writer round trip: .alpha values are printed round-trippably; a non-f
   // pomdp-solve's layout: action line, values line, blank line; strtod gives the same doubles.
   std::istringstream in(text);
   std::string action, values, blank;
-  REQUIRE(std::getline(in, action));
-  REQUIRE(std::getline(in, values));
+  REQUIRE(static_cast<bool>(std::getline(in, action)));
+  REQUIRE(static_cast<bool>(std::getline(in, values)));
   std::istringstream vs(values);
   for (double want : p.alpha[0]) {
     std::string tok;
-    REQUIRE(vs >> tok);
+    REQUIRE(static_cast<bool>(vs >> tok));
     CHECK(std::strtod(tok.c_str(), nullptr) == want);
   }
   CHECK(text.find("\n1\n\n\n") != std::string::npos);  // an empty vector: an empty line

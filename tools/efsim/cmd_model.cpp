@@ -44,7 +44,7 @@ void add_export(CLI::App& group) {
                     ->check(CLI::ExistingFile);
   cmd->add_option("--params", o->params,
                   "JSON object of prior parameters (keys: " +
-                      planner::param_names(std::span(planner::kStopUncontrolledParams)) +
+                      planner::param_names(planner::kStopUncontrolledParams) +
                       "); missing keys keep the SPEC defaults")
       ->check(CLI::ExistingFile)
       ->excludes(model);
