@@ -57,10 +57,15 @@ struct Param {
   }
 };
 
-// A number as the documentation prints it: shortest of %g that reads back.
+// A number as the documentation prints it: a whole number in full, else the
+// shortest %g that reads back.
 inline std::string param_number(double v) {
   if (std::isinf(v)) return v > 0 ? "∞" : "-∞";
-  char buf[32];
+  char buf[40];
+  if (v == std::floor(v) && std::abs(v) < 1e15) {  // 30, not 3e+01
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   for (int digits = 1; digits <= 17; ++digits) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
     if (std::strtod(buf, nullptr) == v) break;
