@@ -142,6 +142,11 @@ TEST_CASE("writer round trip: trace.jsonl with edge values; non-finite numbers r
   CHECK(debug::trace_line(back[0]) == line);
   CHECK(back[0].y == kTiny);
   CHECK(std::signbit(back[0].x));
+  // 1e999 reads as inf in nlohmann: refused by the reader as by the writer.
+  std::string huge = line;
+  huge.replace(huge.find("\"t\":") + 4, huge.find(',') - huge.find("\"t\":") - 4, "1e999");
+  CHECK_THROWS_WITH_AS(debug::parse_trace(huge + "\n", "t.jsonl"), "t.jsonl:1: a number out of the double range (not finite)",
+                       std::runtime_error);
   s.speed = kInf;
   CHECK_THROWS_WITH_AS(debug::trace_line(s), "trace: cannot write the non-finite number inf at 'ego.speed'", std::invalid_argument);
   s.speed = 0;

@@ -515,6 +515,12 @@ Trace parse_trace_file(const std::string& content, const std::string& source) {
     } catch (const nlohmann::ordered_json::parse_error& e) {
       c.fail(std::string("malformed JSON: ") + e.what());
     }
+    // nlohmann reads 1e999 as inf, which the writer refuses: so does the reader.
+    try {
+      require_finite(j, "");
+    } catch (const std::invalid_argument&) {
+      c.fail("a number out of the double range (not finite)");
+    }
     if (j.is_object() && j.contains("efsim_trace")) {
       if (trace.header || !steps.empty()) c.fail("a trace header must be the first line");
       trace.header = parse_header(c, j);
