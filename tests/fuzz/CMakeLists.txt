@@ -14,8 +14,11 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "EFSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
+# -gline-tables-only: file:line in the sanitizers' stack traces is all a
+# report needs, and full debug info of the nlohmann/tinyxml2 templates was a
+# large part of the fuzz step's compile time (.ci/run's budget).
 set(EFSIM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -g -O1)
+    -fno-omit-frame-pointer -gline-tables-only -O1)
 set(root ${PROJECT_SOURCE_DIR})
 
 function(efsim_fuzz_lib name)
