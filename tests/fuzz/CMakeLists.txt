@@ -28,7 +28,14 @@ function(efsim_fuzz_lib name)
   target_compile_features(${name} PUBLIC cxx_std_20)
   target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 endfunction()
-file(GLOB fuzz_planner_srcs ${root}/planner/*.cpp)
+# The planner sources the readers reach (checked with nm: the Experience
+# Filter, kernel fitting (OpenMP) and the .alpha writer are not), so the fuzz
+# step does not compile the rest.
+set(fuzz_planner_srcs)
+foreach(f atomic_file belief belief_summary environment factored_space history_io model_file modia pomdp
+          pomdp_file qmdp stop_uncontrolled transition_counts)
+  list(APPEND fuzz_planner_srcs ${root}/planner/${f}.cpp)
+endforeach()
 efsim_fuzz_lib(fuzz_planner ${fuzz_planner_srcs})
 # The world reader and the trace reader need only headers of sim/ and agents/
 # (checked with nm -u), so those folders are not compiled here.
