@@ -126,6 +126,9 @@ TEST_CASE("hostile cli: ranges in words, not DBL_MAX") {
   r = run_efsim("experiment --jobs -1 --out " + q(dir / "e"));
   CHECK(r.status == 2);
   CHECK(r.err == "efsim: --jobs: must be a whole number >= 0 (0 = every core), got '-1'\nRun with --help for usage.\n");
+  r = run_efsim("generate --env no-low-normal --seeds 0 --jobs -1 --out " + q(dir / "g"));  // as experiment's
+  CHECK(r.status == 2);
+  CHECK(r.err == "efsim: --jobs: must be a whole number >= 0 (0 = every core), got '-1'\nRun with --help for usage.\n");
   r = run_efsim("experiment --trials 0 --out " + q(dir / "e"));
   CHECK(r.status == 2);
   CHECK(r.err == "efsim: --trials: must be a whole number >= 1, got '0'\nRun with --help for usage.\n");

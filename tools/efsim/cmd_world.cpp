@@ -249,7 +249,8 @@ void register_world_commands(CLI::App& app) {
     c->add_option("--model", args->model, "Model file (JSON) for MODIA; default: the prior model");
     c->add_option("--policy", args->policy, "Ego policy: modia | always-go")->capture_default_str();
     c->add_option("--jobs", args->jobs, "Parallel episodes (0 = all cores); outputs do not depend on it")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(whole_number(0, " (0 = every core)"));
     c->add_option("--batch", args->batch,
                   "Seeds per resume unit: memory holds one batch; batch b > 0 goes to OUT/<env>.partNNNNNN.hist")
         ->capture_default_str()
