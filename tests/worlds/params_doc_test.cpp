@@ -40,13 +40,23 @@ TEST_CASE("every table parameter is read from the world file, with the table's r
   for (const auto& p : efsim::agents::kEpisodeParams) {
     CAPTURE(p.name);
     const std::string bad = efsim::planner::param_number(p.hi * 2 + 1);
-    CHECK_THROWS_WITH_AS(efsim::worlds::parse_world(world_with(std::string("episode ") + p.name + "=\"" + bad + "\""), "w.xml"),
-                         doctest::Contains(std::string("attribute '") + p.name + "'"), std::runtime_error);
+    std::string what;
+    try {
+      efsim::worlds::parse_world(world_with(std::string("episode ") + p.name + "=\"" + bad + "\""), "w.xml");
+    } catch (const std::runtime_error& e) {
+      what = e.what();
+    }
+    CHECK(what.find(std::string("attribute '") + p.name + "'") != std::string::npos);
   }
   for (const auto& p : efsim::agents::kTrafficParams) {
     CAPTURE(p.name);
     const std::string bad = efsim::planner::param_number(p.hi * 2 + 1);
-    CHECK_THROWS_WITH_AS(efsim::worlds::parse_world(world_with(std::string("traffic ") + p.name + "=\"" + bad + "\""), "w.xml"),
-                         doctest::Contains(std::string("attribute '") + p.name + "'"), std::runtime_error);
+    std::string what;
+    try {
+      efsim::worlds::parse_world(world_with(std::string("traffic ") + p.name + "=\"" + bad + "\""), "w.xml");
+    } catch (const std::runtime_error& e) {
+      what = e.what();
+    }
+    CHECK(what.find(std::string("attribute '") + p.name + "'") != std::string::npos);
   }
 }
