@@ -104,7 +104,7 @@ TEST_CASE("writer round trip: --params JSON from a model file's params with edge
   StopUncontrolledParams p;
   p.reward_goal = std::numeric_limits<double>::denorm_min();
   p.reward_crash = -1e300;
-  ModelFile m = ModelFile::learned("e", TransitionCounts{}, 2000, p);
+  ModelFile m = ModelFile::learned("no-low-normal", TransitionCounts{}, 2000, p);
   const auto j = nlohmann::json::parse(model_to_json_text(m));
   const auto back = params_from_json_text(j["params"].dump(), "p.json");
   CHECK(back.reward_goal == p.reward_goal);
