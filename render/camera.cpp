@@ -1,6 +1,7 @@
 // Camera matrices and projection (see camera.h).
 #include "render/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -102,7 +103,12 @@ Camera topdown_camera(sim::Vec2 c, double half_extent, int width, int height) {
   const Vec3 eye{c.x, c.y, 200};
   const Mat4 view = look_at(eye, {c.x, c.y, 0}, {0, 1, 0});
   const Mat4 proj = ortho(-h.x, h.x, -h.y, h.y, 1, 400);
-  return {mat_mul(proj, view), width, height};
+  Camera cam;
+  cam.view_proj = mat_mul(proj, view);
+  cam.width = width;
+  cam.height = height;
+  cam.eye = eye;
+  return cam;
 }
 
 Camera topdown_camera(const sim::StaticScene& scene, int width, int height) {
@@ -111,15 +117,30 @@ Camera topdown_camera(const sim::StaticScene& scene, int width, int height) {
   return topdown_camera(scene.junction.pose.p, scene.extent, width, height);
 }
 
-Camera chase_camera(const sim::Pose2& ego, int width, int height, const ChaseOptions& o) {
+Camera chase_camera(const sim::Pose2& ego, sim::Vec2 target, int width, int height, const ChaseOptions& o) {
   check_size(width, height);
   const sim::Vec2 f = ego.forward();
   const Vec3 eye{ego.p.x - f.x * o.distance_behind, ego.p.y - f.y * o.distance_behind, o.height};
-  const Vec3 target{ego.p.x + f.x * o.look_ahead, ego.p.y + f.y * o.look_ahead, 0};
-  const Mat4 view = look_at(eye, target, {0, 0, 1});
+  const Mat4 view = look_at(eye, {target.x, target.y, 0}, {0, 0, 1});
   const Mat4 proj = perspective(o.fovy_deg * std::numbers::pi / 180,
                                 static_cast<double>(width) / height, o.near, o.far);
-  return {mat_mul(proj, view), width, height};
+  Camera cam;
+  cam.view_proj = mat_mul(proj, view);
+  cam.width = width;
+  cam.height = height;
+  cam.eye = eye;
+  return cam;
+}
+
+Camera chase_camera(const sim::Pose2& ego, int width, int height, const ChaseOptions& o) {
+  return chase_camera(ego, ego.p + ego.forward() * o.look_ahead, width, height, o);
+}
+
+sim::Vec2 chase_target(const sim::Pose2& ego, sim::Vec2 junction, const ChaseOptions& o) {
+  const sim::Vec2 ahead = ego.p + ego.forward() * o.look_ahead;
+  const double along = (junction - ego.p).dot(ego.forward());
+  const double w = std::clamp(std::min(along / 10, (60 - along) / 20), 0.0, 1.0);
+  return ahead + (junction - ahead) * w;
 }
 
 }  // namespace efsim::render

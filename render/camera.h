@@ -32,6 +32,7 @@ struct Camera {
   Mat4 view_proj{};
   int width = 0, height = 0;  // the viewport the scene is drawn into
   int top = 0;                // image rows above the viewport (a header strip): added to pixel y
+  Vec3 eye;                   // where the camera is (world metres): what it can see (chase badges)
   Pixel project(Vec3 world) const;
   Pixel project(sim::Vec2 ground) const { return project(Vec3{ground.x, ground.y, 0}); }
 };
@@ -45,13 +46,25 @@ Camera topdown_camera(const sim::StaticScene& scene, int width, int height);
 // Half-sizes (metres) of the top-down view along x and y for that framing.
 sim::Vec2 topdown_half_size(double half_extent, int width, int height);
 
+// A chase view high behind the ego looking down over it, so the junction
+// ahead shows above the ego's roof rather than behind it.
 struct ChaseOptions {
   double distance_behind = 14;  // metres behind the ego's reference point
-  double height = 7;            // metres above the ground
-  double look_ahead = 12;       // the camera looks at this point ahead of the ego
+  double height = 24;           // metres above the ground: over the 10 m buildings, looking down on the street
+  double look_ahead = 14;       // the camera looks at this point ahead of the ego
+  // SceneRenderer pulls the look-at point towards the junction centre while
+  // it lies ahead of the ego (see chase_target) so the junction is in view.
   double fovy_deg = 55;
   double near = 0.5, far = 400;
 };
 Camera chase_camera(const sim::Pose2& ego, int width, int height, const ChaseOptions& options = {});
+// The same looking at `target` on the ground instead of look_ahead metres ahead.
+Camera chase_camera(const sim::Pose2& ego, sim::Vec2 target, int width, int height,
+                    const ChaseOptions& options = {});
+// The look-at point of a chase view: look_ahead metres ahead of the ego,
+// moved towards the junction centre while that lies 0..60 m ahead (fully
+// from 10 to 40 m ahead, blended linearly either side, so a video's camera
+// never jumps).
+sim::Vec2 chase_target(const sim::Pose2& ego, sim::Vec2 junction, const ChaseOptions& options = {});
 
 }  // namespace efsim::render

@@ -35,6 +35,9 @@ inline constexpr Rgba junction{40, 40, 40, 255};       // junction box outline (
 inline constexpr Rgba rival_unknown{175, 175, 175, 255};  // behavior not given (-1)
 inline constexpr Rgba parked_car{96, 96, 96, 255};
 inline constexpr Rgba building{64, 64, 64, 255};
+// Buildings in the chase view: a lighter neutral, so the shaded walls show
+// their shape (the dark top-down grey makes every wall one black mass).
+inline constexpr Rgba building_chase{150, 146, 140, 255};
 
 // Rings around bodies: the ego is ringed white inside black (and drawn over
 // everything); rivals the ego perceives this step are ringed white.

@@ -52,6 +52,13 @@ Rgba body_colour(const sim::BodySnapshot& b) {
 
 namespace {
 
+// A building seen from the chase camera: colours::building_chase (lighter,
+// so its Lambert-shaded walls read as walls rather than a flat dark mass);
+// everything else its body colour.
+Rgba occluder_colour(const sim::BodySnapshot& b, bool chase) {
+  return chase && b.role == sim::BodyRole::building ? colours::building_chase : body_colour(b);
+}
+
 // Layer heights (m) keep coplanar ground markings from z-fighting.
 constexpr double kRoadZ = 0.02, kMarkZ = 0.04, kJunctionZ = 0.05, kRouteZ = 0.06, kShadeZ = 0.08,
                  kRayZ = 0.3, kPointZ = 0.32;
@@ -122,18 +129,28 @@ struct Batch {
     quad({c[0].x, c[0].y, height}, {c[1].x, c[1].y, height}, {c[2].x, c[2].y, height},
          {c[3].x, c[3].y, height}, col);
   }
-  // An extruded footprint: exact colour on top, sides shaded by a fixed sun
-  // direction so the chase view reads as 3D.
-  void box(const sim::OrientedBox& b, double height, Rgba col, bool heading_mark) {
+  // A quad with one colour per corner (smooth-shaded in the chase view).
+  void quad4(Vec3 a, Vec3 b, Vec3 c, Vec3 d, Rgba ca, Rgba cb, Rgba cc, Rgba cd) {
+    vertex(a.x, a.y, a.z, ca), vertex(b.x, b.y, b.z, cb), vertex(c.x, c.y, c.z, cc);
+    vertex(a.x, a.y, a.z, ca), vertex(c.x, c.y, c.z, cc), vertex(d.x, d.y, d.z, cd);
+  }
+  // An extruded footprint: exact colour on top (what the top-down view and
+  // the pixel tests see); walls Lambert-shaded by a fixed sun, and with
+  // `height_shading` darker towards the ground (a cheap ambient occlusion
+  // that separates walls from the ground and from each other in the chase view).
+  void box(const sim::OrientedBox& b, double height, Rgba col, bool heading_mark, bool height_shading = false) {
     const auto c = b.corners();
-    const double light[2] = {0.5, 0.8};  // horizontal part of the sun direction
+    // The sun: from the south-west-ish, 35 degrees up (unit vector, x y z);
+    // a wall's brightness is ambient + diffuse * max(0, n . sun).
+    constexpr double sun[3] = {0.38, 0.68, 0.57}, ambient = 0.5, diffuse = 0.62;
     for (int i = 0; i < 4; ++i) {
       const sim::Vec2 p = c[i], q = c[(i + 1) % 4];
       const sim::Vec2 e = q - p;
       const double n = e.norm();
       const double nx = n > 0 ? e.y / n : 0, ny = n > 0 ? -e.x / n : 0;  // outward for CCW
-      const double k = 0.55 + 0.3 * std::max(0.0, nx * light[0] + ny * light[1]);
-      quad({p.x, p.y, 0}, {q.x, q.y, 0}, {q.x, q.y, height}, {p.x, p.y, height}, shade(col, k));
+      const double k = ambient + diffuse * std::max(0.0, nx * sun[0] + ny * sun[1]);
+      const Rgba top = shade(col, k), foot = shade(col, height_shading ? k * 0.6 : k);
+      quad4({p.x, p.y, 0}, {q.x, q.y, 0}, {q.x, q.y, height}, {p.x, p.y, height}, foot, foot, top, top);
     }
     quad({c[0].x, c[0].y, height}, {c[1].x, c[1].y, height}, {c[2].x, c[2].y, height},
          {c[3].x, c[3].y, height}, col);
@@ -279,7 +296,8 @@ Camera SceneRenderer::camera(const sim::StaticScene& scene, const sim::Snapshot&
     cam = topdown_camera(c, extent, o.width, height);
   } else {
     if (!ego) throw std::invalid_argument("chase view: the snapshot has no ego vehicle");
-    cam = chase_camera(ego->box.pose, o.width, height, o.chase);
+    cam = chase_camera(ego->box.pose, chase_target(ego->box.pose, scene.junction.pose.p, o.chase), o.width,
+                       height, o.chase);
   }
   cam.top = top;
   return cam;
@@ -317,7 +335,8 @@ void SceneRenderer::draw_gl(const sim::StaticScene& scene, const sim::Snapshot& 
   tri.strip(scene.stop_line_a, scene.stop_line_b, kStopLineWidth, kJunctionZ, colours::stop_line);
   if (o.overlays.route) dashed(tri, scene.ego_route, kRouteWidth, kRouteZ, colours::route);
 
-  for (const auto& b : scene.occluders) tri.box(b.box, b.height, body_colour(b), false);
+  const bool chase = o.view == View::chase;
+  for (const auto& b : scene.occluders) tri.box(b.box, b.height, occluder_colour(b, chase), false, chase);
   ego_xyz_.clear();
   ego_rgba_.clear();
   Batch ego{ego_xyz_, ego_rgba_};
@@ -326,12 +345,12 @@ void SceneRenderer::draw_gl(const sim::StaticScene& scene, const sim::Snapshot& 
       // Rings only from above: in a chase view the ego is plain in front of the camera.
       if (o.view == View::topdown) ego.ring(v.box, v.height - 0.04, kEgoRingOuter, colours::ego_ring_outer);
       if (o.view == View::topdown) ego.ring(v.box, v.height - 0.02, kEgoRingInner, colours::ego_ring_inner);
-      ego.box(v.box, v.height, body_colour(v), true);
+      ego.box(v.box, v.height, body_colour(v), true, chase);
       continue;
     }
     if (v.role == sim::BodyRole::rival && v.perceived)
       tri.ring(v.box, v.height - 0.02, kPerceivedRing, colours::perceived_ring);
-    tri.box(v.box, v.height, body_colour(v), true);
+    tri.box(v.box, v.height, body_colour(v), true, chase);
   }
 
   // Translucent layers, drawn after the opaque ones with blending.
@@ -380,7 +399,9 @@ void SceneRenderer::draw_gl(const sim::StaticScene& scene, const sim::Snapshot& 
   glDisable(GL_CULL_FACE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  glShadeModel(GL_FLAT);
+  // Smooth only in the chase view (walls darken towards the ground); flat
+  // elsewhere so every top-down pixel is an exact palette colour.
+  glShadeModel(o.view == View::chase ? GL_SMOOTH : GL_FLAT);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(cam.view_proj.data());
   glMatrixMode(GL_MODELVIEW);
@@ -612,6 +633,49 @@ bool crosses(const Segment& g, const Rect& r) {
   return t1 - t0 > 1e-9;
 }
 
+// Does the segment a→b (world metres) pass through the occluder (its
+// footprint extruded from the ground to its height)? Slab test in the box's frame.
+bool segment_hits(Vec3 a, Vec3 b, const sim::BodySnapshot& occ) {
+  const sim::Vec2 f = occ.box.pose.forward(), l = occ.box.pose.left();
+  const sim::Vec2 da{a.x - occ.box.pose.p.x, a.y - occ.box.pose.p.y}, db{b.x - occ.box.pose.p.x, b.y - occ.box.pose.p.y};
+  const double p0[3] = {da.dot(f), da.dot(l), a.z}, p1[3] = {db.dot(f), db.dot(l), b.z};
+  const double lo[3] = {-occ.box.length / 2, -occ.box.width / 2, 0}, hi[3] = {occ.box.length / 2, occ.box.width / 2, occ.height};
+  double t0 = 0, t1 = 1;
+  for (int i = 0; i < 3; ++i) {
+    const double d = p1[i] - p0[i];
+    if (std::abs(d) < 1e-12) {
+      if (p0[i] < lo[i] || p0[i] > hi[i]) return false;
+      continue;
+    }
+    double ta = (lo[i] - p0[i]) / d, tb = (hi[i] - p0[i]) / d;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+const sim::BodySnapshot* hiding_occluder(const sim::StaticScene& scene, Vec3 eye, const sim::BodySnapshot& body) {
+  // Its roof centre and roof corners pulled 10 % in: hidden when the
+  // camera sees none of the five.
+  std::vector<Vec3> points{{body.box.pose.p.x, body.box.pose.p.y, body.height}};
+  sim::OrientedBox inner = body.box;
+  inner.length *= 0.8, inner.width *= 0.8;
+  for (const auto& c : inner.corners()) points.push_back({c.x, c.y, body.height});
+  const sim::BodySnapshot* first = nullptr;
+  for (const Vec3& p : points) {
+    const auto it = std::find_if(scene.occluders.begin(), scene.occluders.end(),
+                                 [&](const auto& occ) { return segment_hits(eye, p, occ); });
+    if (it == scene.occluders.end()) return nullptr;
+    if (!first) first = &*it;
+  }
+  return first;
+}
+
+namespace {
+
 std::string badge_label(const DcBadge& b) {
   return std::to_string(b.rival_id) + " " + b.action + (b.text.empty() ? "" : "  " + b.text);
 }
@@ -709,6 +773,13 @@ FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& sna
     BadgePlacement p;
     p.badge = badge;
     p.label = badge_label(badge);
+    // A chase camera may not see the rival (behind a building): say so on
+    // the badge (its leader is drawn dashed and the rival outlined).
+    if (o.view == View::chase)
+      if (const sim::BodySnapshot* occ = hiding_occluder(scene, cam.eye, *v)) {
+        p.hidden = true;
+        p.label += occ->role == sim::BodyRole::building ? "  (behind a building)" : "  (hidden behind a car)";
+      }
     const auto m = ts.measure(p.label);
     p.w = m.width + 2 * pad;
     p.h = m.height + 2 * pad;
@@ -835,6 +906,19 @@ double scale_bar_metres(double px_per_m, int width) {
   return best;
 }
 
+// A dashed line, `dash` pixels on and off, each dash black-edged.
+void dashed_line(Image& img, double x0, double y0, double x1, double y1, Rgba c, int width, int dash) {
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  if (len < 1) return;
+  for (double d = 0; d < len; d += 2 * dash) {
+    const double e = std::min(len, d + dash);
+    const double ax = x0 + (x1 - x0) * d / len, ay = y0 + (y1 - y0) * d / len;
+    const double bx = x0 + (x1 - x0) * e / len, by = y0 + (y1 - y0) * e / len;
+    img.draw_line(ax, ay, bx, by, colours::leader_shadow, width + 2);
+    img.draw_line(ax, ay, bx, by, c, width);
+  }
+}
+
 // A collision marker: a white disc with a black centre and eight black
 // spikes around it, `r` pixels across the disc.
 void draw_collision_marker(Image& img, double cx, double cy, int r) {
@@ -919,6 +1003,7 @@ Image SceneRenderer::render(const sim::StaticScene& scene, const sim::Snapshot& 
       if (v.role != sim::BodyRole::rival) continue;
       const Rect r = screen_rect(cam, v);
       if (r.empty() || r.x + r.w < 0 || r.x >= o.width || r.y + r.h < cam.top || r.y >= cam.top + cam.height) continue;
+      if (o.view == View::chase && hiding_occluder(scene, cam.eye, v)) continue;  // would sit on the building
       const std::string id = std::to_string(v.id);
       const int px = std::min(ts.px, std::min(r.w, r.h) * 9 / 10);
       if (px < 8) continue;  // too small to read: the badge (if any) still names it
@@ -930,6 +1015,21 @@ Image SceneRenderer::render(const sim::StaticScene& scene, const sim::Snapshot& 
     }
   // Leader lines first, so a badge is never crossed by another's line.
   for (const auto& p : f.badges) {
+    if (p.hidden) {
+      // Dashed, to a dashed outline of the rival's roof drawn over whatever hides it.
+      const auto v = std::find_if(snap.vehicles.begin(), snap.vehicles.end(),
+                                  [&](const auto& b) { return b.id == p.badge.rival_id; });
+      if (v != snap.vehicles.end()) {
+        const auto c = v->box.corners();
+        for (int i = 0; i < 4; ++i) {
+          const Pixel a = cam.project(Vec3{c[i].x, c[i].y, v->height});
+          const Pixel b = cam.project(Vec3{c[(i + 1) % 4].x, c[(i + 1) % 4].y, v->height});
+          if (a.in_front && b.in_front) dashed_line(img, a.x, a.y, b.x, b.y, body_colour(*v), s, 3 * s);
+        }
+      }
+      dashed_line(img, p.leader_x, p.leader_y, p.anchor_x, p.anchor_y, action_colour(p.badge.action), s, 4 * s);
+      continue;
+    }
     img.draw_line(p.leader_x, p.leader_y, p.anchor_x, p.anchor_y, colours::leader_shadow, s + 2);
     img.draw_line(p.leader_x, p.leader_y, p.anchor_x, p.anchor_y, action_colour(p.badge.action), s);
   }

@@ -102,7 +102,16 @@ struct BadgePlacement {
   int x = 0, y = 0, w = 0, h = 0;
   int anchor_x = 0, anchor_y = 0;
   int leader_x = 0, leader_y = 0;  // where its leader line leaves the box (runs to the anchor)
+  // Chase view: the camera cannot see the rival (an occluder hides its whole
+  // roof); the label says "(behind a building)", the leader is dashed and
+  // the rival's roof outlined dashed over what hides it.
+  bool hidden = false;
 };
+
+// The occluder that hides `body` from a camera at `eye` (none of its roof
+// centre and four roof corners, pulled 10 % in, is in sight), or nullptr
+// when the camera sees some of it.
+const sim::BodySnapshot* hiding_occluder(const sim::StaticScene& scene, Vec3 eye, const sim::BodySnapshot& body);
 
 // The scale bar render() draws (top-down): `metres` long, `pixels` wide,
 // its left end at (x, y) in image pixels. metres = 0 when none is drawn.

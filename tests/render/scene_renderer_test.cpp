@@ -107,7 +107,7 @@ TEST_CASE("overlays: sight rays black up to the hit point, white when clear; rou
   CHECK_THROWS_WITH(parse_overlays("rays,sky"), doctest::Contains("unknown overlay 'sky'"));
 }
 
-TEST_CASE("chase view puts the ego low in the middle of the frame, sky at the top") {
+TEST_CASE("chase view: high behind the ego looking at the junction over it, walls shaded") {
   SceneRenderer renderer(320, 180);
   FrameOptions o;
   o.view = View::chase;
@@ -119,13 +119,57 @@ TEST_CASE("chase view puts the ego low in the middle of the frame, sky at the to
   const auto snap = make_snapshot();
   const Image img = renderer.render(scene, snap, o);
   const Camera cam = SceneRenderer::camera(scene, snap, o);
+  // Centred on the ego, in the lower half; the junction (10 m ahead) above
+  // it and clear of its roof, so the ego does not hide it.
   const Pixel ego_top = cam.project(Vec3{1.75, -10, 1.5});
-  CHECK(ego_top.x == doctest::Approx(160).epsilon(0.01));
+  const Pixel ego_front = cam.project(Vec3{1.75, -7.75, 1.5});
+  const Pixel junction = cam.project(Vec3{0, 0, 0});
+  CHECK(ego_top.x == doctest::Approx(160).epsilon(0.1));
   CHECK(ego_top.y > 90);
+  CHECK(junction.y < ego_front.y - 10);
+  CHECK(junction.y > 0);
   CHECK(pixel_at(img, cam, {1.75, -10}, 1.5) == colours::ego);
-  CHECK(img.at(160, 2) == colours::sky);
+  // The camera is above the 9 m building, so its roof shows, in the exact
+  // chase building colour; its walls are Lambert-shaded and darker towards
+  // the ground: two points of the east wall (x = -12) at 8 m and 1 m differ.
+  CHECK(pixel_at(img, cam, {-12.5, -12.5}, 9) == colours::building_chase);
+  const Pixel hi = cam.project(Vec3{-11.95, -14, 8}), lo = cam.project(Vec3{-11.95, -14, 1});
+  const Rgba a = img.at(static_cast<int>(hi.x), static_cast<int>(hi.y));
+  const Rgba b = img.at(static_cast<int>(lo.x), static_cast<int>(lo.y));
+  CHECK(a.r > b.r + 10);
+  CHECK(a.r < colours::building_chase.r * 1.2);
   efsim::sim::Snapshot no_ego;
   CHECK_THROWS_WITH(renderer.render(scene, no_ego, o), doctest::Contains("no ego vehicle"));
+}
+
+TEST_CASE("chase view: a rival behind a building gets a badge that says so") {
+  auto scene = make_scene();
+  auto snap = make_snapshot();
+  FrameOptions o;
+  o.view = View::chase;
+  o.overlays.dcs = true;
+  // Rival 3 west of the building (-28..-12, -28..-12, 9 m high): the camera
+  // (24 m up, 14 m behind the ego) looks over its roof but not down behind
+  // it; rival 4 in the open east of the junction.
+  snap.vehicles[1].box.pose.p = {-34, -20};
+  efsim::sim::BodySnapshot open = snap.vehicles[1];
+  open.id = 4;
+  open.box.pose.p = {8, -1.75};
+  snap.vehicles.push_back(open);
+  o.badges = {{3, "stop", "rv=before .90", true}, {4, "go", "rv=after .80", false}};
+  SceneRenderer renderer(1280, 720);
+  const Camera cam = renderer.frame_camera(scene, snap, o);
+  CHECK(hiding_occluder(scene, cam.eye, snap.vehicles[1]) == &scene.occluders[1]);
+  CHECK(hiding_occluder(scene, cam.eye, snap.vehicles[2]) == nullptr);
+  const auto placed = renderer.place_badges(scene, snap, o);
+  REQUIRE(placed.size() == 2);
+  for (const auto& p : placed) {
+    CHECK(p.hidden == (p.badge.rival_id == 3));
+    CHECK((p.label.find("(behind a building)") != std::string::npos) == (p.badge.rival_id == 3));
+  }
+  // Top-down sees everything: nothing is marked hidden.
+  o.view = View::topdown;
+  for (const auto& p : renderer.place_badges(scene, snap, o)) CHECK_FALSE(p.hidden);
 }
 
 namespace {

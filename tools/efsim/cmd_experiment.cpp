@@ -63,8 +63,12 @@ render::EpisodeSnapshots snapshots_of(std::shared_ptr<const agents::Scenario> sc
     }
     agents::EpisodeOptions eo;
     eo.record_rays = true;  // the hidden road points
-    const auto result =
-        agents::run_episode(*scenario, agents::select_environment(*scenario, env), seed, pomdp, policy, eo, &capture);
+    const auto selection = agents::select_environment(*scenario, env);
+    // A first run tells how the episode ends, so its last frame says so.
+    const auto ending = agents::run_episode(*scenario, selection, seed, pomdp, policy, eo);
+    capture.set_end(scenario->episode.dt_s, static_cast<int>(ending.trace.size()) - 1,
+                    experiment::episode_outcome_text(ending));
+    const auto result = agents::run_episode(*scenario, selection, seed, pomdp, policy, eo, &capture);
     if (writer) writer->finish();
     render::SampleEpisode sample;
     sample.goal_reached = result.outcome == agents::Outcome::goal;

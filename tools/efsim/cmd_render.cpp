@@ -153,7 +153,14 @@ void add_render(CLI::App& app) {
       writer = std::make_unique<render::VideoWriter>(a->video, o.width, o.height, vo);
       capture.set_video(writer.get());
     }
+    // The episode is deterministic: a first run without pictures tells how
+    // it ends, so the last frame (and the video's) can say so in its header.
+    const auto ending = agents::run_episode(scenario, env, a->seed, pomdp, policy, eo);
+    capture.set_end(scenario.episode.dt_s, static_cast<int>(ending.trace.size()) - 1,
+                    experiment::episode_outcome_text(ending));
     const auto result = agents::run_episode(scenario, env, a->seed, pomdp, policy, eo, &capture);
+    if (result.trace.size() != ending.trace.size() || result.outcome != ending.outcome)
+      throw std::logic_error("render: the episode ran differently with an observer (not deterministic)");
     if (writer) {
       writer->finish();
       std::cout << a->video << "\n";
@@ -169,8 +176,7 @@ void add_render(CLI::App& app) {
       throw std::runtime_error("render: no frame was captured");
     }
     render::ContactSheetOptions cs;
-    cs.header = o.header + "   outcome " + agents::outcome_name(result.outcome) + " at " +
-                std::to_string(result.metrics.total_time).substr(0, std::to_string(result.metrics.total_time).find('.') + 3) + " s";
+    cs.header = o.header + "   " + experiment::episode_outcome_text(result);
     const auto sheet = render::contact_sheet(capture.frames(), capture.captions(), cs);
     render::write_png(std::filesystem::path(a->out) / "contact_sheet.png", sheet);
     std::cout << (std::filesystem::path(a->out) / "contact_sheet.png").string() << "\n";

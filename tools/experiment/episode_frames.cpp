@@ -43,6 +43,18 @@ std::string ego_activity(planner::Action applied, double speed, double accel, bo
   return std::string(planner::action_name(applied)) + " (" + what + ")";
 }
 
+namespace {
+std::string fixed2(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+}  // namespace
+
+std::string episode_outcome_text(const agents::EpisodeResult& r) {
+  return std::string("outcome: ") + agents::outcome_name(r.outcome) + " at " + fixed2(r.metrics.total_time) + " s";
+}
+
 std::string frame_file_name(double t) {
   char b[32];
   std::snprintf(b, sizeof b, "t%06.2f.png", t);
@@ -54,18 +66,25 @@ FrameCapture::FrameCapture(std::vector<double> times, double every, render::Fram
     : times_(std::move(times)), every_(every), options_(std::move(options)), out_(std::move(out)),
       renderer_(options_.width, options_.height) {}
 
+void FrameCapture::set_end(double dt, int last_step, std::string outcome) {
+  dt_ = dt;
+  last_step_ = last_step;
+  end_outcome_ = std::move(outcome);
+}
+
 void FrameCapture::on_step(const agents::StepView& v) {
   const double speed = v.ego ? v.ego->speed : 0;
   const double accel = prev_t_ >= 0 && v.t > prev_t_ ? (speed - prev_speed_) / (v.t - prev_t_) : 0;
-  const double dt = prev_t_ >= 0 ? v.t - prev_t_ : 0;
   prev_t_ = v.t;
   prev_speed_ = speed;
+  // The snapshot holds the poses after this step: the frame's time.
+  const double t = dt_ > 0 ? (v.step + 1) * dt_ : v.t;
   const bool collided = v.collided_with >= 0;
-  bool wanted = want(v.t);
-  if (collided) {
-    // The last step: its poses are those at t + dt, where the contact is.
-    // Times up to there are reached by this frame.
-    while (next_ < times_.size() && times_[next_] <= v.t + dt + 1e-6) ++next_;
+  const bool last = collided || v.step == last_step_;
+  bool wanted = want(t);
+  if (last) {
+    // The episode ends here: times up to this frame's are reached by it.
+    while (next_ < times_.size() && times_[next_] <= t + 1e-6) ++next_;
     wanted = true;
   }
   if (!wanted && !video_) return;
@@ -74,7 +93,10 @@ void FrameCapture::on_step(const agents::StepView& v) {
   if (v.percept) o.eye = v.percept->eye.p;
   if (collided) {
     o.collided_with = v.collided_with;
-    o.outcome = "collision with rival " + std::to_string(v.collided_with) + " (the episode ends here)";
+    o.outcome = "collision with rival " + std::to_string(v.collided_with) + " at " + fixed2(t) +
+                " s (the episode ends here)";
+  } else if (v.step == last_step_) {
+    o.outcome = end_outcome_;
   }
   if (v.decision && v.components) {
     const auto& space = planner::stop_uncontrolled_space();
@@ -86,17 +108,25 @@ void FrameCapture::on_step(const agents::StepView& v) {
       o.badges.push_back(badge);
     }
   }
-  auto img = renderer_.render(*v.scene, *v.snapshot, o);
+  const sim::Snapshot* snap = v.snapshot;
+  sim::Snapshot at_t;
+  if (snap->t != t) {  // the header's time is the frame's
+    at_t = *snap;
+    at_t.t = t;
+    snap = &at_t;
+  }
+  auto img = renderer_.render(*v.scene, *snap, o);
   if (video_) video_->add(img);
   if (!wanted) return;
   if (!out_.empty()) {
-    const auto path = out_ / frame_file_name(v.t);
+    const auto path = out_ / frame_file_name(t);
     render::write_png(path, img);
     written_.push_back(path);
   }
   frames_.push_back(std::move(img));
   char cap[96];
-  std::snprintf(cap, sizeof cap, "t = %.2f s  %s%s", v.t, o.ego_action.c_str(), collided ? "  COLLISION" : "");
+  std::snprintf(cap, sizeof cap, "t = %.2f s  %s%s", t, o.ego_action.c_str(),
+                collided ? "  COLLISION" : last ? ("  " + end_outcome_).c_str() : "");
   captions_.push_back(cap);
 }
 

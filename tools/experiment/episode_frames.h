@@ -20,12 +20,20 @@ class FrameCapture : public agents::StepObserver {
   // `out` empty: keep frames in memory only; else also write OUT/tNNN.NN.png.
   // options.header (environment, seed, model, policy) is drawn on every
   // frame; the rest of the header, the ego's label and the eye come from
-  // each step. The colliding step is always captured (it ends the episode),
-  // marked, with the outcome in its header; requested times up to the end of
-  // that step count as reached.
+  // each step. A frame shows the world after its step, so it carries that
+  // time (step + 1) * dt, as trace.csv does: the colliding step's frame says
+  // the time of the contact. Times are matched against it. The colliding
+  // step is always captured (it ends the episode) and marked, with the
+  // outcome in its header.
   FrameCapture(std::vector<double> times, double every, render::FrameOptions options,
                std::filesystem::path out = {});
   void on_step(const agents::StepView& v) override;
+  // The step length (s) and how the episode ends, known from a first run of
+  // the same (deterministic) episode: its last step (result.trace.size() - 1)
+  // is then always captured and its header (and the video's last frame) says
+  // `outcome`, e.g. episode_outcome_text(result). Without it frames carry
+  // their step's start time and only a collision is named.
+  void set_end(double dt, int last_step, std::string outcome);
   // Also render every step into `video` (not owned; nullptr = none), with
   // the same overlays, header and labels as the snapshots.
   void set_video(render::VideoWriter* video) { video_ = video; }
@@ -37,6 +45,9 @@ class FrameCapture : public agents::StepObserver {
 
  private:
   bool want(double t);
+  double dt_ = 0;
+  int last_step_ = -1;
+  std::string end_outcome_;
   double prev_t_ = -1, prev_speed_ = 0;  // the previous step, for the ego's acceleration
   std::vector<double> times_;
   std::size_t next_ = 0;
@@ -62,6 +73,11 @@ std::string badge_belief_text(const std::vector<planner::FactorMarginal>& margin
 // stopped below 0.1 m/s. "for the line" / "at the line" while the stop-sign
 // rule has not released the ego.
 std::string ego_activity(planner::Action applied, double speed, double accel, bool released);
+
+// The header's outcome line for a finished episode: "outcome: goal at
+// 14.30 s", "outcome: collision at 6.90 s", "outcome: deadlock at 40.00 s",
+// "outcome: timeout at 60.00 s".
+std::string episode_outcome_text(const agents::EpisodeResult& result);
 
 // "t006.30.png": frames sort by time.
 std::string frame_file_name(double t);
