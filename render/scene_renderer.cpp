@@ -676,6 +676,17 @@ const sim::BodySnapshot* hiding_occluder(const sim::StaticScene& scene, Vec3 eye
 
 namespace {
 
+// Do two segments cross (proper intersection; touching ends do not count)?
+bool segments_cross(const Segment& a, const Segment& b) {
+  const auto side = [](double x0, double y0, double x1, double y1, double px, double py) {
+    const double c = (x1 - x0) * (py - y0) - (y1 - y0) * (px - x0);
+    return c > 1e-9 ? 1 : c < -1e-9 ? -1 : 0;
+  };
+  const int s1 = side(a.x0, a.y0, a.x1, a.y1, b.x0, b.y0), s2 = side(a.x0, a.y0, a.x1, a.y1, b.x1, b.y1);
+  const int s3 = side(b.x0, b.y0, b.x1, b.y1, a.x0, a.y0), s4 = side(b.x0, b.y0, b.x1, b.y1, a.x1, a.y1);
+  return s1 * s2 < 0 && s3 * s4 < 0;
+}
+
 std::string badge_label(const DcBadge& b) {
   return std::to_string(b.rival_id) + " " + b.action + (b.text.empty() ? "" : "  " + b.text);
 }
@@ -724,6 +735,7 @@ FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& sna
     if (!t->text.empty()) hard.push_back(t->rect);
   if (!f.ego.empty()) hard.push_back(f.ego);
   if (f.has_legend) hard.push_back(f.legend.bar);
+  const std::vector<Rect> hard_text = hard;  // what leaders avoid too (badges are checked separately)
   // What a reader wants to see: avoided while there is room elsewhere (the
   // open ground), covered only when there is not.
   std::vector<Rect> soft;
@@ -811,6 +823,16 @@ FrameLayout layout_frame(const sim::StaticScene& scene, const sim::Snapshot& sna
             if (pass == 0 && std::any_of(soft.begin(), soft.end(), hits)) continue;
             const auto [lx, ly] = leader_start(b, p.anchor_x, p.anchor_y, s);
             const Segment leader{lx, ly, p.anchor_x, p.anchor_y};
+            // No leader through the ego, its label or the strips' text
+            // while there is another spot (the second pass allows it).
+            if (pass == 0 && std::any_of(hard_text.begin(), hard_text.end(),
+                                         [&](const Rect& q) { return crosses(leader, q); }))
+              continue;
+            // Nor across another leader, on either pass.
+            if (std::any_of(f.badges.begin(), f.badges.end(), [&](const BadgePlacement& q) {
+                  return segments_cross(leader, {q.leader_x, q.leader_y, q.anchor_x, q.anchor_y});
+                }))
+              continue;
             if (std::any_of(f.badges.begin(), f.badges.end(), [&](const BadgePlacement& q) {
                   return crosses(leader, Rect{q.x, q.y, q.w, q.h}) ||
                          crosses({q.leader_x, q.leader_y, q.anchor_x, q.anchor_y}, b);

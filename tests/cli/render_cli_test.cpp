@@ -130,7 +130,8 @@ TEST_CASE("render writes one PNG per requested time and a contact sheet") {
   const auto r = run_efsim("render --world '" + world + "' --env no-low-normal --seed 3 --at 0,1.5 "
                            "--size 320x180 --overlays rays,route,dcs --out '" + (tmp / "f").string() + "'");
   REQUIRE_MESSAGE(r.status == 0, r.err);
-  for (const char* f : {"t000.00.png", "t001.50.png"}) {
+  // A frame shows the world after its step: the first 0.05 s.
+  for (const char* f : {"t000.05.png", "t001.50.png"}) {
     const auto img = efsim::render::read_png(tmp / "f" / f);
     CHECK(img.width == 320);
     CHECK(img.height == 180);

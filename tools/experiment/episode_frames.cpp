@@ -82,11 +82,10 @@ void FrameCapture::on_step(const agents::StepView& v) {
   const bool collided = v.collided_with >= 0;
   const bool last = collided || v.step == last_step_;
   bool wanted = want(t);
-  if (last) {
-    // The episode ends here: times up to this frame's are reached by it.
-    while (next_ < times_.size() && times_[next_] <= t + 1e-6) ++next_;
-    wanted = true;
-  }
+  // The colliding step is always captured; with --every the last step too,
+  // so a contact sheet ends with the outcome. (A requested time past the
+  // end stays missed: render says so and captures no stand-in.)
+  if (collided || (last && every_ > 0)) wanted = true;
   if (!wanted && !video_) return;
   render::FrameOptions o = options_;
   o.ego_action = ego_activity(v.applied, speed, accel, v.released);

@@ -29,10 +29,11 @@ class FrameCapture : public agents::StepObserver {
                std::filesystem::path out = {});
   void on_step(const agents::StepView& v) override;
   // The step length (s) and how the episode ends, known from a first run of
-  // the same (deterministic) episode: its last step (result.trace.size() - 1)
-  // is then always captured and its header (and the video's last frame) says
-  // `outcome`, e.g. episode_outcome_text(result). Without it frames carry
-  // their step's start time and only a collision is named.
+  // the same (deterministic) episode: its last step's frame (result.trace.size()
+  // - 1; the video's last frame) then says `outcome` in its header, e.g.
+  // episode_outcome_text(result), and with `every` that step is always
+  // captured. Without it frames carry their step's start time and only a
+  // collision is named.
   void set_end(double dt, int last_step, std::string outcome);
   // Also render every step into `video` (not owned; nullptr = none), with
   // the same overlays, header and labels as the snapshots.
