@@ -67,6 +67,16 @@ inline constexpr Rgba label_background{0, 0, 0, 180};
 inline constexpr Rgba panel{32, 32, 32, 255};  // header and legend strips around the scene
 inline constexpr Rgba unknown_action{120, 120, 120, 255};  // a badge whose action is none of stop/edge/go
 
+// --- Chart series: the report's methods ------------------------------------
+// Not chromatic: every Okabe–Ito colour above already means something (the
+// report's policy maps and action timelines use the action colours in the
+// same sense as the frames). Methods differ by ink and marker shape
+// (report.cpp: method_style); ours are solid lines, the paper's CARLA
+// numbers dashed in the same ink and shape; Explicit training is a band.
+inline constexpr Rgba series_black{0, 0, 0, 255};
+inline constexpr Rgba series_grey{110, 110, 110, 255};
+inline constexpr Rgba series_band{150, 150, 150, 255};  // drawn at 18 % opacity
+
 // What `base` looks like under the hidden-region shade (alpha-over black).
 inline constexpr Rgba hidden_over(Rgba base) {
   const auto k = [](std::uint8_t v) { return static_cast<std::uint8_t>(v * (255 - hidden.a) / 255); };

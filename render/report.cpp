@@ -12,6 +12,7 @@
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
+#include "render/colours.h"
 #include "render/episode_figure.h"
 #include "render/policy_figure.h"
 #include "render/policy_map.h"
@@ -103,12 +104,19 @@ std::string display(const std::string& m) {
   return m;
 }
 
-Rgba method_colour(const std::string& m) {
-  if (m == "experience-filter") return {31, 119, 180, 255};
-  if (m == "experience-filter-fitted") return {23, 190, 207, 255};
-  if (m == "entire-dataset") return {214, 39, 40, 255};
-  if (m == "nearest-neighbour") return {44, 160, 44, 255};
-  return {127, 127, 127, 255};
+// A method's ink and marker in the charts (render/colours.h: no chromatic
+// colour, they all mean something else): black or grey, five shapes.
+struct MethodStyle {
+  Rgba colour;
+  int marker;
+};
+MethodStyle method_style(const std::string& m) {
+  if (m == "experience-filter") return {colours::series_black, 0};
+  if (m == "experience-filter-fitted") return {colours::series_grey, 0};
+  if (m == "experience-filter-counts") return {colours::series_black, 4};
+  if (m == "entire-dataset") return {colours::series_black, 1};
+  if (m == "nearest-neighbour") return {colours::series_grey, 2};
+  return {colours::series_grey, 3};
 }
 
 const char* const kMetrics[][2] = {
@@ -147,8 +155,10 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
        "table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 7px;"
        "text-align:right;white-space:nowrap}th{background:#eee}td.l{text-align:left}"
        ".charts{display:flex;flex-wrap:wrap;gap:6px}.charts svg{width:32.5%;min-width:380px;height:auto}"
-       ".sample{display:inline-block;vertical-align:top;margin:0.5em}.holds{background:#d4f4d4}"
-       ".does-not-hold{background:#f8d0d0}.undecided{background:#f4f0c8}figure{display:inline-block;margin:0.5em}"
+       ".sample{display:inline-block;vertical-align:top;margin:0.5em}"
+       // Verdicts in neutrals and type (render/colours.h: green and red would
+       // mean go and stop): holds bold, does not hold on grey, undecided italic.
+       ".holds{font-weight:bold}.does-not-hold{background:#d9d9d9}.undecided{font-style:italic}figure{display:inline-block;margin:0.5em}"
        "figcaption{font-size:13px;text-align:center}img{max-width:100%}</style></head><body>\n";
   h += "<h1>efsim: the Experience Filter experiment (paper Table I)</h1>\n";
   if (fs::exists(o.results / "run.json")) {
@@ -235,7 +245,8 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
       }
       auto& s = by_method[method];
       s.name = method == "experience-filter-fitted" ? "EF (fitted ℓ)" : display(method);
-      s.colour = method_colour(method);
+      s.colour = method_style(method).colour;
+      s.marker = method_style(method).marker;
       s.markers = true;
       s.x.push_back(num(r, "effort"));
       s.y.push_back(num(r, std::string(m[0]) + "_mean"));
@@ -245,6 +256,8 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
         auto& p = paper_by_method[method];
         p.name = "paper: " + s.name;
         p.colour = s.colour;
+        p.marker = s.marker;
+        p.markers = true;  // hollow would be ambiguous with the ring: the same shape, dashed
         p.dashed = true;
         p.x.push_back(num(r, "effort"));
         p.y.push_back(std::stod(it->second));
@@ -272,7 +285,7 @@ std::vector<fs::path> write_report(const ReportOptions& o) {
     if (explicit_mean >= 0 && lo <= hi) {
       Series e;
       e.name = "Explicit training";
-      e.colour = method_colour("explicit-training");
+      e.colour = colours::series_band;
       e.x = {chart.x_min.value_or(lo), chart.x_max.value_or(hi)};
       e.y = {explicit_mean, explicit_mean};
       e.y_err = {explicit_std, explicit_std};

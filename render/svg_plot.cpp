@@ -76,6 +76,29 @@ void header(std::ostringstream& o, int w, int h, const std::string& title) {
       << esc(title) << "</text>\n";
 }
 
+// One point's marker (Series::marker).
+std::string marker_svg(int shape, double x, double y, const std::string& col) {
+  std::ostringstream o;
+  const std::string fill = " fill=\"" + col + "\" stroke=\"" + col + "\"/>\n";
+  switch (shape) {
+    case 1: o << "<rect x=\"" << num(x - 3.5) << "\" y=\"" << num(y - 3.5) << "\" width=\"7\" height=\"7\"" << fill; break;
+    case 2:
+      o << "<path d=\"M" << num(x) << ',' << num(y - 4.5) << "L" << num(x + 4.5) << ',' << num(y + 3.5) << "L"
+        << num(x - 4.5) << ',' << num(y + 3.5) << "Z\"" << fill;
+      break;
+    case 3:
+      o << "<path d=\"M" << num(x) << ',' << num(y - 5) << "L" << num(x + 5) << ',' << num(y) << "L" << num(x) << ','
+        << num(y + 5) << "L" << num(x - 5) << ',' << num(y) << "Z\"" << fill;
+      break;
+    case 4:
+      o << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"3.5\" fill=\"white\" stroke=\"" << col
+        << "\" stroke-width=\"1.5\"/>\n";
+      break;
+    default: o << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"3.5\"" << fill;
+  }
+  return o.str();
+}
+
 }  // namespace
 
 std::string line_chart_svg(const LineChart& c) {
@@ -168,8 +191,7 @@ std::string line_chart_svg(const LineChart& c) {
         << num(hi) << "h10\"/>\n";
     }
     if (s.markers || s.x.size() == 1)
-      for (std::size_t i = 0; i < s.x.size(); ++i)
-        o << "<circle cx=\"" << num(f.px(s.x[i])) << "\" cy=\"" << num(f.py(s.y[i])) << "\" r=\"3.5\" fill=\"" << col << "\"/>\n";
+      for (std::size_t i = 0; i < s.x.size(); ++i) o << marker_svg(s.marker, f.px(s.x[i]), f.py(s.y[i]), col);
   }
   o << "</g>\n";
   // Legend.
@@ -178,6 +200,7 @@ std::string line_chart_svg(const LineChart& c) {
     o << "<line x1=\"" << R + 14 << "\" y1=\"" << y << "\" x2=\"" << R + 38 << "\" y2=\"" << y
       << "\" stroke=\"" << colour(c.series[k].colour) << "\" stroke-width=\"3\""
       << (c.series[k].dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>\n"
+      << (c.series[k].markers ? marker_svg(c.series[k].marker, R + 26, y, colour(c.series[k].colour)) : "")
       << "<text x=\"" << R + 44 << "\" y=\"" << y + 4 << "\">" << esc(c.series[k].name) << "</text>\n";
   }
   o << "</svg>\n";

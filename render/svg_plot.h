@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "render/colours.h"
 #include "render/image.h"
 
 namespace efsim::render {
@@ -15,11 +16,15 @@ struct Series {
   std::string name;
   std::vector<double> x, y;
   std::vector<double> y_err;  // empty, or one half-height error bar per point
-  Rgba colour{31, 119, 180, 255};
+  Rgba colour = colours::series_black;
   bool step = false;          // hold each y until the next x (piecewise constant)
   bool markers = false;       // a dot at every point
   bool band = false;          // y ± y_err as a translucent band around the line (no error-bar caps)
   bool dashed = false;        // a dashed line (reference values, e.g. the paper's)
+  // The marker's shape at each point (and in the legend): 0 disc, 1 square,
+  // 2 triangle, 3 diamond, 4 ring (an open circle). Series of one colour
+  // differ by it (render/colours.h: one meaning per colour).
+  int marker = 0;
 };
 
 struct LineChart {

@@ -4,8 +4,11 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <set>
 #include <nlohmann/json.hpp>
 
+#include "render/colours.h"
 #include "tests/cli/cli_runner.h"
 
 using namespace efsim::test;
@@ -72,6 +75,29 @@ TEST_CASE("experiment: a tiny config writes every result file with its columns")
   CHECK(pages == 5);  // one per method with a model: prior, EF, entire, NN, explicit
   CHECK(html.find("<svg") != std::string::npos);
   CHECK(html.find("Explicit training") != std::string::npos);
+  // One palette (render/colours.h): every colour the charts draw is a series
+  // neutral, an action colour (in its frame meaning) or the grid's grey; no
+  // per-method chromatic colours.
+  {
+    namespace c = efsim::render::colours;
+    const auto hex = [](efsim::render::Rgba k) {
+      char b[8];
+      std::snprintf(b, sizeof b, "#%02x%02x%02x", k.r, k.g, k.b);
+      return std::string(b);
+    };
+    const std::set<std::string> allowed{hex(c::series_black), hex(c::series_grey), hex(c::series_band),
+                                        hex(c::action_stop),  hex(c::action_edge), hex(c::action_go),
+                                        "#dddddd"};
+    int colours_seen = 0;
+    for (const char* attr : {"stroke=\"#", "fill=\"#"})
+      for (std::size_t at = html.find(attr); at != std::string::npos; at = html.find(attr, at + 1)) {
+        const std::string col = html.substr(html.find('#', at), 7);
+        CHECK_MESSAGE(allowed.count(col) == 1, col);
+        ++colours_seen;
+      }
+    CHECK(colours_seen > 10);
+    CHECK(html.find("#d4f4d4") == std::string::npos);  // the old green "holds" background
+  }
   // efsim report rewrites it from the results folder alone (no --world: no snapshots).
   const auto rep = run_efsim("report --results '" + res.string() + "' --out '" + (dir / "r.html").string() + "'");
   REQUIRE_MESSAGE(rep.status == 0, rep.err);
