@@ -89,7 +89,7 @@ std::vector<std::string> captions_of(const std::string& env, std::uint64_t seed,
 }
 }  // namespace
 
-TEST_CASE("frames carry the time of the world they show; the last names the outcome, whatever it is") {
+TEST_CASE("frames carry the time of the world they show, and the last names the outcome whatever it is") {
   double end = 0;
   // The colliding step: 6.90 s, the contact time (as trace.csv and episode.json).
   auto c = captions_of("no-high-aggressive", 4, "always-go", {6.0}, &end);

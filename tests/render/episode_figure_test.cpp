@@ -41,7 +41,7 @@ TEST_CASE("episode events: the stop-sign hold, crossing the line, the goal") {
   CHECK(n.cross == -1);
 }
 
-TEST_CASE("episode figure: two episodes overlaid in SVG, PDF and PNG; bad inputs named") {
+TEST_CASE("episode figure: two episodes overlaid in SVG, PDF and PNG, bad inputs named") {
   const auto dir = std::filesystem::temp_directory_path() / "efsim_episode_figure_test";
   std::filesystem::remove_all(dir);
   auto later = trace();

@@ -130,7 +130,7 @@ TEST_CASE("the scale bar is a round length drawn at the camera's metres per pixe
   CHECK(renderer.scale_bar(scene, snap, o).metres == 0);
 }
 
-TEST_CASE("rival ids are written on their roofs; the collision marker sits where ego and rival meet") {
+TEST_CASE("rival ids are written on their roofs, the collision marker sits where ego and rival meet") {
   SceneRenderer renderer(640, 360);
   FrameOptions o;
   o.width = 640;

@@ -89,7 +89,7 @@ TEST_CASE("shadow_polygon: the silhouette corners and their rays pushed out to t
   CHECK(shadow_polygon(box, {10, 0.5}, 100).empty());  // eye inside: no shadow
 }
 
-TEST_CASE("the region hidden from the eye is shaded once; what the eye sees is not") {
+TEST_CASE("the region hidden from the eye is shaded once, what the eye sees is not") {
   SceneRenderer renderer(640, 360);
   const auto scene = occluded_scene();
   const auto snap = eye_snapshot();
@@ -124,7 +124,7 @@ TEST_CASE("the region hidden from the eye is shaded once; what the eye sees is n
   CHECK(std::find(names_off.begin(), names_off.end(), "hidden from the ego") == names_off.end());
 }
 
-TEST_CASE("hidden road points are marked; blocked rays are solid to the hit and faded beyond") {
+TEST_CASE("hidden road points are marked, blocked rays are solid to the hit and faded beyond") {
   SceneRenderer renderer(640, 360);
   const auto scene = occluded_scene();
   auto snap = eye_snapshot();

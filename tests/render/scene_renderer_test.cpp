@@ -84,7 +84,7 @@ TEST_CASE("top-down frame: ego and occluder colours where they stand, background
   }
 }
 
-TEST_CASE("overlays: sight rays black up to the hit point, white when clear; route dashed") {
+TEST_CASE("overlays: sight rays black up to the hit point, white when clear, route dashed") {
   SceneRenderer renderer(640, 360);
   FrameOptions o;
   o.width = 640;
@@ -220,7 +220,7 @@ TEST_CASE("top-down framing: --extent metres to the nearer edge, no empty north,
   CHECK_THROWS_WITH(topdown_camera({0, 0}, -1, 64, 64), doctest::Contains("extent must be a positive"));
 }
 
-TEST_CASE("the ego is drawn over everything, ringed white then black; perceived rivals ringed white") {
+TEST_CASE("the ego is drawn over everything, ringed white then black, perceived rivals ringed white") {
   SceneRenderer renderer(640, 360);
   FrameOptions o = bare();
   o.extent = 10;  // 18 px per metre: rings of 0.3 m are 5 px wide
@@ -245,7 +245,7 @@ TEST_CASE("the ego is drawn over everything, ringed white then black; perceived 
   CHECK(pixel_at(img, cam, {6, -1.75}) == colours::rival_normal);
 }
 
-TEST_CASE("choose_badges: deciding DC first, then perceived, then near; at most max_badges") {
+TEST_CASE("choose_badges: deciding DC first, then perceived, then near, at most max_badges") {
   auto snap = make_snapshot();  // ego at (1.75, -10); rival 3 perceived at (-25, 1.75)
   snap.vehicles.push_back(rival(4, {1.75, 30}, false));    // 40.0 m away, unseen
   snap.vehicles.push_back(rival(5, {11.75, -10}, false));  // 10 m, unseen
@@ -272,7 +272,7 @@ TEST_CASE("choose_badges: deciding DC first, then perceived, then near; at most 
   CHECK(c.shown[0].rival_id == 7);
 }
 
-TEST_CASE("badges: one line each, no two overlapping, clear of the ego; deciding badge framed white") {
+TEST_CASE("badges: one line each, no two overlapping, clear of the ego, deciding badge framed white") {
   SceneRenderer renderer(640, 360);
   FrameOptions o = bare();
   o.caption = true;
