@@ -15,6 +15,7 @@ option(EFSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer"
 option(EFSIM_BUILD_TESTS "Build the doctest suites" ON)
 option(EFSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(EFSIM_BUILD_PYTHON "Build the Python module (pybind11-dev, python3-dev, python3-numpy)" ON)
+option(EFSIM_MPI "Spread experiment/generate episodes over MPI ranks when MPI (libopenmpi-dev) is found" ON)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12's -Wrestrict misfires inside libstdc++ on std::string concatenation

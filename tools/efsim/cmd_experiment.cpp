@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,8 @@
 #include "tools/experiment/files.h"
 #include "tools/experiment/episode_frames.h"
 #include "tools/experiment/interrupt.h"
+#include "tools/experiment/mpi_episodes.h"
+#include "tools/experiment/mpi_pool.h"
 #include "agents/episode.h"
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
@@ -130,6 +133,20 @@ void run(const Opts& o) {
     }
   }
   auto scenario = std::make_shared<const agents::Scenario>(std::move(parsed));
+  const EpisodeFn episodes = simulator_episodes(scenario);
+
+  // Under mpirun / srun: rank 0 runs the protocol and writes every file; the
+  // other ranks only run its episode batches (tools/experiment/mpi_pool.h).
+  const auto pool = MpiPool::join();
+  if (pool) {
+    if (o.jobs > 0) pool->set_threads(o.jobs);
+    const std::map<int, MpiPool::Handler> handlers{{kEpisodeBatchKind, episode_batch_handler(episodes)}};
+    if (!pool->root()) {
+      pool->serve(handlers);
+      return;
+    }
+    pool->set_handlers(handlers);
+  }
 
   RunOptions ro;
   ro.out = o.out;
@@ -137,6 +154,7 @@ void run(const Opts& o) {
   ro.log = o.quiet ? nullptr : &std::cerr;
   ro.terminal = !o.quiet && ::isatty(STDERR_FILENO);
   ro.build_id = build_id();
+  if (pool) ro.batch = mpi_batch_runner(*pool);
   if (ro.log)
     std::cerr << "efsim experiment: " << config_path << " -> " << o.out << " ("
               << config.training_envs.size() << " training environments x " << config.training_seeds.size()
@@ -146,9 +164,21 @@ void run(const Opts& o) {
   {
     InterruptGuard guard;
     try {
-      result = run_experiment(config, simulator_episodes(scenario), world_text, ro);
+      result = run_experiment(config, episodes, world_text, ro);
     } catch (const Interrupted& e) {
       throw ExitError(130, e.what());
+    }
+  }
+  if (pool) {
+    pool->finish();  // the workers are done: the report is rank 0's alone
+    if (ro.log) {
+      std::cerr << "[mpi] " << pool->size() << " ranks; seconds each rank ran episodes:";
+      for (double s : pool->busy_seconds()) {
+        char b[32];
+        std::snprintf(b, sizeof b, " %.2f", s);
+        std::cerr << b;
+      }
+      std::cerr << "\n";
     }
   }
   const double wall =
@@ -166,6 +196,7 @@ void run(const Opts& o) {
   run["trials"] = config.trials;
   run["kernel"] = config.kernel == KernelChoice::fitted ? "fitted" : "fixed";
   run["jobs"] = o.jobs;
+  run["mpi_ranks"] = pool ? pool->size() : 1;
   run["decision_period_s"] = scenario->modia.decision_period_s;
   run["count"] = planner::count_source_name(config.count);
   run["exploration"] = config.exploration;

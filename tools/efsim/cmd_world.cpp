@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "agents/episode.h"
@@ -22,6 +24,8 @@
 #include "tools/efsim/commands.h"
 #include "tools/experiment/files.h"
 #include "tools/experiment/interrupt.h"
+#include "tools/experiment/mpi_pool.h"
+#include "tools/experiment/wire.h"
 #include "worlds/world_file.h"
 
 namespace efsim::cli {
@@ -93,6 +97,44 @@ std::vector<std::string> split_envs(const agents::Scenario& sc, const std::strin
   return out;
 }
 
+// What generate keeps of an episode: its history, its metrics.csv row and outcome.
+struct Generated {
+  planner::EpisodeHistory history;
+  std::string row;
+  agents::Outcome outcome = agents::Outcome::timeout;
+};
+
+Generated generated(agents::EpisodeResult r) {
+  return {std::move(r.history), agents::metrics_csv_row(r), r.outcome};
+}
+
+// MpiPool batch kind of generate: payload = environment index and seed range
+// [lo, hi) of this run's lists (every rank parsed the same command line);
+// result = the Generated as bytes.
+constexpr int kGenerateBatchKind = 2;
+
+std::string encode_generated(const Generated& g) {
+  experiment::wire::Writer w;
+  std::ostringstream hist;
+  planner::write_histories(hist, std::span<const planner::EpisodeHistory>(&g.history, 1));
+  w.str(hist.str());
+  w.str(g.row);
+  w.i64(static_cast<std::int64_t>(g.outcome));
+  return w.take();
+}
+
+Generated decode_generated(const std::string& bytes) {
+  experiment::wire::Reader r(bytes);
+  Generated g;
+  std::istringstream hist(r.str());
+  auto h = planner::read_histories(hist, "generate result message");
+  if (h.size() != 1) throw std::runtime_error("generate result message: expected one history");
+  g.history = std::move(h.front());
+  g.row = r.str();
+  g.outcome = static_cast<agents::Outcome>(r.i64());
+  return g;
+}
+
 void generate_command(const GenerateArgs& a) {
   const auto scenario = worlds::load_world(a.world);
   const auto envs = split_envs(scenario, a.env);
@@ -102,6 +144,31 @@ void generate_command(const GenerateArgs& a) {
   const auto model = load_model(a.model);
   std::vector<agents::EnvSelection> selections;
   for (const auto& e : envs) selections.push_back(agents::select_environment(scenario, e));
+  agents::EpisodeOptions opt;
+  opt.policy = policy;
+
+  // Under mpirun / srun: rank 0 runs this command and writes every file; the
+  // other ranks only run the episodes of its batches (mpi_pool.h).
+  const auto pool = experiment::MpiPool::join();
+  if (pool) {
+    if (a.jobs > 0) pool->set_threads(a.jobs);
+    const std::map<int, experiment::MpiPool::Handler> handlers{
+        {kGenerateBatchKind, [&](const std::string& payload) -> experiment::MpiPool::TaskFn {
+           experiment::wire::Reader r(payload);
+           const auto k = static_cast<std::size_t>(r.u64()), lo = static_cast<std::size_t>(r.u64());
+           if (k >= selections.size() || lo > seeds.size()) throw std::runtime_error("generate batch message: bad range");
+           return [&, k, lo](std::size_t i) {
+             if (lo + i >= seeds.size()) throw std::out_of_range("generate batch: seed index out of range");
+             return encode_generated(
+                 generated(agents::run_episode(scenario, selections[k], seeds[lo + i], model->pomdp, model->policy, opt)));
+           };
+         }}};
+    if (!pool->root()) {
+      pool->serve(handlers);
+      return;
+    }
+    pool->set_handlers(handlers);
+  }
 
   // Resumable in batches of kGenerateBatch seeds, so memory stays bounded
   // however many seeds are asked for (issue 10: 0..999999 held one whole
@@ -125,8 +192,6 @@ void generate_command(const GenerateArgs& a) {
   const int jobs = a.jobs > 0 ? a.jobs : omp_get_num_procs();
   const bool progress = isatty(STDERR_FILENO);
   std::atomic<long> done{0};
-  agents::EpisodeOptions opt;
-  opt.policy = policy;
   // metrics.csv is streamed to its temporary and renamed at the end.
   const auto metrics_path = dir / "metrics.csv";
   const auto metrics_tmp = planner::temporary_sibling(metrics_path);
@@ -174,34 +239,45 @@ void generate_command(const GenerateArgs& a) {
         continue;
       }
       const long n_seeds = static_cast<long>(hi - lo);
-      std::vector<agents::EpisodeResult> results(hi - lo);
-      std::vector<std::string> errors(hi - lo);
+      std::vector<Generated> results(hi - lo);
+      if (pool) {
+        experiment::wire::Writer w;
+        w.u64(k);
+        w.u64(lo);
+        const auto bytes = pool->map(kGenerateBatchKind, w.take(), hi - lo);
+        for (std::size_t i = 0; i < bytes.size(); ++i) results[i] = decode_generated(bytes[i]);
+        const long n = done += n_seeds;
+        if (progress) std::fprintf(stderr, "\rgenerate: %ld/%ld episodes", n, total);
+      } else {
+        std::vector<std::string> errors(hi - lo);
 #pragma omp parallel for schedule(dynamic) num_threads(jobs)
-      for (long i = 0; i < n_seeds; ++i) {
-        if (experiment::interrupt_requested()) continue;
-        try {
-          results[i] = agents::run_episode(scenario, selections[k], seeds[lo + i], model->pomdp, model->policy, opt);
-        } catch (const std::exception& e) {
-          errors[i] = e.what();
-        }
-        const long n = ++done;
-        if (progress && (n % 10 == 0 || n == total)) {
+        for (long i = 0; i < n_seeds; ++i) {
+          if (experiment::interrupt_requested()) continue;
+          try {
+            results[i] = generated(
+                agents::run_episode(scenario, selections[k], seeds[lo + i], model->pomdp, model->policy, opt));
+          } catch (const std::exception& e) {
+            errors[i] = e.what();
+          }
+          const long n = ++done;
+          if (progress && (n % 10 == 0 || n == total)) {
 #pragma omp critical(efsim_progress)
-          std::fprintf(stderr, "\rgenerate: %ld/%ld episodes", n, total);
+            std::fprintf(stderr, "\rgenerate: %ld/%ld episodes", n, total);
+          }
         }
+        for (const auto& e : errors)
+          if (!e.empty()) throw std::runtime_error(e);
       }
       if (experiment::interrupt_requested()) {
         if (progress) std::fprintf(stderr, "\n");
         throw ExitError(130, "generate: interrupted after " + std::to_string(b) + " of " + std::to_string(n_batches) +
                                  " batches of " + envs[k] + "; rerun the same command to resume");
       }
-      for (const auto& e : errors)
-        if (!e.empty()) throw std::runtime_error(e);
       std::vector<planner::EpisodeHistory> hist;
       std::string env_rows;
-      for (const auto& r : results) {
-        hist.push_back(r.history);
-        env_rows += agents::metrics_csv_row(r);
+      for (auto& r : results) {
+        hist.push_back(std::move(r.history));
+        env_rows += r.row;
         goals += r.outcome == agents::Outcome::goal;
         collisions += r.outcome == agents::Outcome::collision;
       }

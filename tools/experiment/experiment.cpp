@@ -71,6 +71,23 @@ void parallel_for(std::size_t n, int jobs, Progress& progress, Fn&& fn) {
   throw_if_interrupted();
 }
 
+// One batch of episodes: through options.batch when set (the MPI ranks),
+// else on this process's threads. Result i is seeds[i]'s, either way.
+std::vector<EpisodeRun> run_batch(const EpisodeBatch& b, const EpisodeFn& episode, const RunOptions& o, int jobs,
+                                  Progress& progress) {
+  if (o.batch) {
+    auto runs = o.batch(b);
+    progress.add(runs.size());
+    throw_if_interrupted();
+    return runs;
+  }
+  std::vector<EpisodeRun> runs(b.seeds.size());
+  parallel_for(b.seeds.size(), jobs, progress, [&](std::size_t i) {
+    runs[i] = episode(b.env, b.seeds[i], *b.model, *b.policy, b.exploration, b.record_beliefs);
+  });
+  return runs;
+}
+
 struct Solved {
   planner::Pomdp pomdp;
   planner::QmdpPolicy policy;
@@ -184,11 +201,8 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         timing.episodes_cached += histories.size();
       } else {
         const auto& seeds = config.training_seeds;
-        std::vector<EpisodeRun> runs(seeds.size());
-        parallel_for(seeds.size(), jobs, progress,
-                     [&](std::size_t i) {
-                       runs[i] = episode(name, seeds[i], prior.pomdp, prior.policy, config.exploration, false);
-                     });
+        auto runs = run_batch({name, seeds, &prior.pomdp, &prior.policy, config.exploration, false}, episode,
+                              options, jobs, progress);
         std::vector<TrialMetrics> m;
         for (auto& r : runs) {
           m.push_back(r.metrics);
@@ -333,10 +347,9 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         const Solved model = solve(planner::to_pomdp(j.cell.model));
         greedy[{j.holdout, j.key}] = greedy_actions(model.policy);
         policies[{j.holdout, j.key}] = model.policy;
-        metrics.resize(trial_seeds.size());
-        parallel_for(trial_seeds.size(), jobs, progress, [&](std::size_t i) {
-          metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy, 0.0, false).metrics;
-        });
+        for (auto& r : run_batch({j.holdout, trial_seeds, &model.pomdp, &model.policy, 0.0, false}, episode, options,
+                                 jobs, progress))
+          metrics.push_back(std::move(r.metrics));
         write_file_atomic(p, metrics_file_text(trial_seeds, metrics));
         timing.episodes_run += metrics.size();
       }
@@ -365,13 +378,9 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
       std::vector<std::vector<double>> visited;
       if (prior_job) {
         const Solved pm = solve(planner::to_pomdp(prior_job->cell.model));
-        std::vector<std::vector<std::vector<double>>> per(trial_seeds.size());
         Progress quiet(nullptr, false, "beliefs", 0, "episodes");
-        parallel_for(trial_seeds.size(), jobs, quiet, [&](std::size_t i) {
-          per[i] = episode(hname, trial_seeds[i], pm.pomdp, pm.policy, 0.0, true).beliefs;
-        });
-        for (auto& v : per)
-          for (auto& b : v) visited.push_back(std::move(b));
+        for (auto& r : run_batch({hname, trial_seeds, &pm.pomdp, &pm.policy, 0.0, true}, episode, options, jobs, quiet))
+          for (auto& b : r.beliefs) visited.push_back(std::move(b));
       }
       std::vector<int> ex_visited, pr_visited;
       for (const auto& b : visited) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tools/experiment/config.h"
+#include "tools/experiment/episode_batch.h"
 #include "tools/experiment/trial.h"
 
 namespace efsim::experiment {
@@ -25,6 +26,7 @@ struct RunOptions {
   std::ostream* log = nullptr;   // progress and stage lines; nullptr: silent
   bool terminal = false;         // log is a terminal: redraw progress lines
   std::string build_id;          // part of every cache key: the running binary's hash
+  BatchRunner batch;             // runs each stage's episode batches (MPI ranks); empty: this process's threads
 };
 
 struct StageTiming {
