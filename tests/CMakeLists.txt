@@ -94,3 +94,10 @@ add_test(NAME "browser: report loads offline, every image and video loads, not b
          COMMAND ${EFSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_test.py $<TARGET_FILE:efsim>)
 set_tests_properties("browser: report loads offline, every image and video loads, not blank"
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# MPI (issue 15): experiment and generate under mpirun -np 2 / 3 give the
+# bytes of --jobs 1 (tests/mpi/mpi_identical.sh; skipped without MPI).
+get_property(efsim_have_mpi GLOBAL PROPERTY EFSIM_HAVE_MPI)
+add_test(NAME mpi_identical COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_identical.sh $<TARGET_FILE:efsim>
+                                    ${PROJECT_SOURCE_DIR} "$<$<BOOL:${efsim_have_mpi}>:${MPIEXEC_EXECUTABLE}>")
+set_tests_properties(mpi_identical PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -18,6 +18,7 @@ if(EFSIM_MPI)
   if(MPI_C_FOUND)
     target_link_libraries(efsim_experiment PUBLIC MPI::MPI_C)
     target_compile_definitions(efsim_experiment PRIVATE EFSIM_HAVE_MPI=1)
+    set_property(GLOBAL PROPERTY EFSIM_HAVE_MPI ON)  # tests/CMakeLists.txt: the MPI test runs
     message(STATUS "efsim: MPI found (${MPI_C_LIBRARIES}): mpirun -np N efsim experiment|generate")
   else()
     message(STATUS "efsim: MPI not found: no multi-process runs (install libopenmpi-dev)")
