@@ -3,6 +3,7 @@
 #include "sim/geometry.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -22,15 +23,6 @@ bool OrientedBox::contains(Vec2 q) const {
 
 namespace {
 
-// Interval of a box's projection on a unit axis.
-void project_box(const OrientedBox& b, Vec2 axis, double& lo, double& hi) {
-  const double c = b.pose.p.dot(axis);
-  const double r = std::abs(b.pose.forward().dot(axis)) * b.length / 2 +
-                   std::abs(b.pose.left().dot(axis)) * b.width / 2;
-  lo = c - r;
-  hi = c + r;
-}
-
 double orient(Vec2 a, Vec2 b, Vec2 c) { return (b - a).cross(c - a); }
 
 bool on_segment(Vec2 a, Vec2 b, Vec2 q) {  // q collinear with a-b: inside its bounding box?
@@ -41,11 +33,28 @@ bool on_segment(Vec2 a, Vec2 b, Vec2 q) {  // q collinear with a-b: inside its b
 }  // namespace
 
 bool overlaps(const OrientedBox& a, const OrientedBox& b) {
-  const Vec2 axes[4] = {a.pose.forward(), a.pose.left(), b.pose.forward(), b.pose.left()};
+  // Most pairs asked about are far apart (a route swept against the junction,
+  // a rival's path against the ego): bounding circles reject them without
+  // the 8 sin/cos of the axes. Exact: boxes whose centres are farther apart
+  // than their half-diagonals (plus a margin far above rounding) cannot
+  // overlap, so the separating-axis test below would answer false too.
+  const Vec2 d = b.pose.p - a.pose.p;
+  const double reach = 0.5 * (std::sqrt(a.length * a.length + a.width * a.width) +
+                              std::sqrt(b.length * b.length + b.width * b.width)) + 1e-6;
+  if (d.dot(d) > reach * reach) return false;
+  // Each box's axes once (computed once, not per projection).
+  const Vec2 af = a.pose.forward(), al = a.pose.left(), bf = b.pose.forward(), bl = b.pose.left();
+  const auto project = [](const OrientedBox& x, Vec2 f, Vec2 l, Vec2 axis, double& lo, double& hi) {
+    const double c = x.pose.p.dot(axis);
+    const double r = std::abs(f.dot(axis)) * x.length / 2 + std::abs(l.dot(axis)) * x.width / 2;
+    lo = c - r;
+    hi = c + r;
+  };
+  const Vec2 axes[4] = {af, al, bf, bl};
   for (const Vec2& ax : axes) {
     double alo, ahi, blo, bhi;
-    project_box(a, ax, alo, ahi);
-    project_box(b, ax, blo, bhi);
+    project(a, af, al, ax, alo, ahi);
+    project(b, bf, bl, ax, blo, bhi);
     if (ahi < blo || bhi < alo) return false;  // a separating axis: touching still overlaps
   }
   return true;

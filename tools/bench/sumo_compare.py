@@ -110,10 +110,10 @@ def run_efsim(build, repetitions):
     out = {}
     for b in data["benchmarks"]:
         if b.get("aggregate_name") == "median" or (repetitions == 1 and "aggregate_name" not in b):
-            # Rate counters are per wall second; CPU time is the figure on a
-            # shared machine, so rescale to steps per CPU second.
+            # Google Benchmark's rate counters divide by CPU time: steps per
+            # CPU second, the figure to read on a shared machine.
             name = b["run_name"].split("/")[-1]
-            out[name] = b["steps_per_s"] * b["real_time"] / b["cpu_time"]
+            out[name] = b["steps_per_s"]
     return out
 
 
