@@ -228,18 +228,21 @@ BeliefUpdater::BeliefUpdater(const Pomdp& pomdp) : pomdp_(&pomdp) {
       }
     }
     pull_.push_back(std::move(p));
-    z_by_obs.push_back(transpose(pomdp.Z[a], O));
   }
+  // A Modia (so a BeliefUpdater) is built per episode: tabulate Z straight
+  // from its rows (s' -> o) instead of transposing it first; the entries land
+  // in the same cells (a repeated (s', o) entry: the later one wins, as before).
   if (A * O * S <= kMaxDenseZ) {
     z_dense_.assign(A * O * S, 0.0);
+    std::vector<std::size_t> stored(S);  // s' -> its stored row
     for (std::size_t a = 0; a < A; ++a) {
-      std::vector<std::size_t> stored(S);  // s' -> its stored row
       for (std::size_t r = 0; r < S; ++r) stored[static_cast<std::size_t>(pull_[a].target[r])] = r;
-      for (std::size_t o = 0; o < O; ++o)
-        for (const SparseRows::Entry& e : z_by_obs[a].row(o))
-          z_dense_[(a * O + o) * S + stored[static_cast<std::size_t>(e.col)]] = e.p;
+      for (std::size_t n = 0; n < S; ++n)
+        for (const SparseRows::Entry& e : pomdp.Z[a].row(n))
+          z_dense_[(a * O + static_cast<std::size_t>(e.col)) * S + stored[n]] = e.p;
     }
   } else {
+    for (std::size_t a = 0; a < A; ++a) z_by_obs.push_back(transpose(pomdp.Z[a], O));
     Z_by_obs_ = std::move(z_by_obs);
   }
 }

@@ -20,6 +20,15 @@ Raycaster::Raycaster(const World& world, RaycasterParams params) : world_(&world
 
 Visibility Raycaster::visibility(const Eye& eye, std::span<const Vec2> samples, std::vector<SightRay>* rays) const {
   const int mask = params_.vehicles_block_visibility ? RayMask::all : RayMask::occluders;
+  // Same eye, same samples, same occluders: the same answer (exact
+  // comparisons; a NaN never matches). Half an episode is spent standing at
+  // the stop line or waiting for a gap.
+  const bool reusable = !rays && params_.reuse_static_visibility && mask == RayMask::occluders;
+  if (reusable && last_.valid && last_.eye.p.x == eye.p.x && last_.eye.p.y == eye.p.y && last_.eye.z == eye.z &&
+      last_.eye.self == eye.self && last_.occluder_revision == world_->occluder_revision() &&
+      std::equal(samples.begin(), samples.end(), last_.samples.begin(), last_.samples.end(),
+                 [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }))
+    return last_.result;
   Visibility v;
   v.total = static_cast<int>(samples.size());
   if (rays) {
@@ -42,6 +51,13 @@ Visibility Raycaster::visibility(const Eye& eye, std::span<const Vec2> samples, 
   }
   rays_cast_ += v.total;
   v.fraction = v.total > 0 ? static_cast<double>(v.visible) / v.total : 0.0;
+  if (reusable) {
+    last_.valid = true;
+    last_.eye = eye;
+    last_.samples.assign(samples.begin(), samples.end());
+    last_.occluder_revision = world_->occluder_revision();
+    last_.result = v;
+  }
   return v;
 }
 

@@ -3,6 +3,7 @@
 // horizontal at the eye height: a road sample point counts as visible when a
 // car-height object standing there could be seen.
 #pragma once
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -17,6 +18,12 @@ struct RaycasterParams {
   // so only parked cars and buildings hide the road; rivals do not.
   bool vehicles_block_visibility = false;
   double corner_inset = 0.1;       // m, detection rays aim this far inside a rival's corners
+  // Default true: when only occluders block sight (above), an eye that has
+  // not moved since the last call sees what it saw then (occluders never
+  // move; World::occluder_revision tells when one is added or removed), so
+  // visibility() returns that without casting. False: always cast (bench_sim
+  // measures the rays).
+  bool reuse_static_visibility = true;
   void validate() const;           // throws std::invalid_argument naming the field
 };
 
@@ -62,6 +69,15 @@ class Raycaster {
   mutable long long rays_cast_ = 0;
   mutable std::vector<int> sample_hint_;  // per sample index
   mutable std::vector<int> aim_hint_;     // per (target id, aim) = 5 * id + aim
+  // The last visibility() answer and what it was asked (reuse_static_visibility).
+  struct LastVisibility {
+    bool valid = false;
+    Eye eye;
+    std::vector<Vec2> samples;
+    std::uint64_t occluder_revision = 0;
+    Visibility result;
+  };
+  mutable LastVisibility last_;
 };
 
 }  // namespace efsim::sim

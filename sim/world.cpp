@@ -69,6 +69,7 @@ struct World::Impl {
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btCollisionWorld> world;
   std::vector<std::unique_ptr<Body>> bodies;  // index = id; null once removed
+  std::vector<int> occluders;                 // alive static bodies, ascending id
 
   Impl()
       : config(std::make_unique<btDefaultCollisionConfiguration>()),
@@ -128,6 +129,8 @@ int World::add_body(const OrientedBox& box, double height, BodyRole role, bool i
     b->object->setCollisionFlags(b->object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     // Occluders never touch each other: they only collide with vehicles.
     impl_->world->addCollisionObject(b->object.get(), RayMask::occluders, RayMask::vehicles);
+    impl_->occluders.push_back(static_cast<int>(impl_->bodies.size()));  // ids ascend: stays sorted
+    ++occluder_revision_;
   } else {
     b->object->setCollisionFlags(b->object->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
     b->object->setActivationState(DISABLE_DEACTIVATION);
@@ -164,6 +167,11 @@ void World::set_pose(int id, const Pose2& pose) {
 void World::remove(int id) {
   impl_->get(id);  // throws for unknown ids
   impl_->world->removeCollisionObject(impl_->bodies[id]->object.get());
+  if (impl_->bodies[id]->group == RayMask::occluders) {
+    auto& occ = impl_->occluders;
+    occ.erase(std::remove(occ.begin(), occ.end(), id), occ.end());
+    ++occluder_revision_;
+  }
   impl_->bodies[id].reset();
 }
 
@@ -196,6 +204,10 @@ std::size_t World::size() const {
 // --- rays -------------------------------------------------------------------
 
 namespace {
+
+// Up to this many occluders, rays against occluders alone test each of them
+// instead of walking the broadphase (bench_sim: BM_VisibilityRays).
+constexpr std::size_t kOccluderScanMax = 32;
 
 // Walks Bullet's DBVT broadphase along the ray and tests each candidate box
 // exactly in 2D (a horizontal ray hits an upright box iff its footprint does
@@ -317,6 +329,17 @@ bool World::ray_blocked(Vec2 from, Vec2 to, double z, int mask, int ignore_a, in
 int World::first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int ignore_b) const {
   switch (ray_method_) {
     case RayMethod::broadphase_analytic: {
+      // Sight rays see occluders only, and a world has a few of them (8 in
+      // the T-junction's no-visibility environments, none in the others):
+      // the exact test against each beats walking the broadphase tree, which
+      // also holds every vehicle. Same answer: a blocker is a blocker.
+      if (mask == RayMask::occluders && impl_->occluders.size() <= kOccluderScanMax) {
+        for (int i : impl_->occluders) {
+          const Body& b = *impl_->bodies[static_cast<std::size_t>(i)];
+          if (impl_->candidate(b, i, z, mask, ignore_a, ignore_b) && b.entry(from, to) >= 0) return i;
+        }
+        return -1;
+      }
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
       BroadphaseRay cb(f, t);
       cb.bodies = &impl_->bodies;

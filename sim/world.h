@@ -5,6 +5,7 @@
 // (contacts), what a horizontal ray at height z hits first (ray_test), how
 // close the ego came to a rival. Bullet types stay inside world.cpp.
 #pragma once
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -84,6 +85,9 @@ class World {
   bool ray_blocked(Vec2 from, Vec2 to, double z, int mask, int ignore_a = -1, int ignore_b = -1,
                    int* hint = nullptr) const;
   void set_ray_method(RayMethod m) { ray_method_ = m; }
+  // Changes whenever an occluder is added or removed (occluders never move):
+  // what rays against occluders alone see depends on nothing else.
+  std::uint64_t occluder_revision() const { return occluder_revision_; }
   RayMethod ray_method() const { return ray_method_; }
 
   // Overlapping pairs found by Bullet's narrowphase (manifold points with
@@ -106,6 +110,7 @@ class World {
   int first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int ignore_b) const;
   std::unique_ptr<Impl> impl_;
   RayMethod ray_method_ = RayMethod::broadphase_analytic;
+  std::uint64_t occluder_revision_ = 0;
 };
 
 }  // namespace efsim::sim

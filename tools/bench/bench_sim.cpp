@@ -69,7 +69,9 @@ RayMethod method(const benchmark::State& st) { return static_cast<RayMethod>(st.
 
 void BM_VisibilityRays(benchmark::State& st) {
   Scene s = make_scene(static_cast<int>(st.range(1)), method(st));
-  Raycaster rc(s.world);
+  RaycasterParams params;
+  params.reuse_static_visibility = false;  // the eye stands still here: cast every time
+  Raycaster rc(s.world, params);
   double frac = 0;
   for (auto _ : st) {
     frac += rc.visibility(s.eye, s.samples).fraction;
