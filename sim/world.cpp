@@ -26,6 +26,15 @@ struct Body {
     left = p.left();
   }
   double entry(Vec2 from, Vec2 to) const {
+    // Most rays pass far from most boxes: a segment farther from the centre
+    // than the half-diagonal (plus a margin far above rounding) misses the
+    // box, which the slab test below would also answer (-1), with divisions.
+    const Vec2 d = to - from, rel = box.pose.p - from;
+    const double len2 = d.dot(d);
+    const double t = len2 > 0 ? std::clamp(rel.dot(d) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 off = rel - d * t;
+    const double reach = radius + 1e-6;
+    if (off.dot(off) > reach * reach) return -1.0;
     return segment_box_entry(from, to, box.pose.p, fwd, left, box.length / 2, box.width / 2);
   }
   std::unique_ptr<btBoxShape> shape;
