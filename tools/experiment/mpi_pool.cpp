@@ -42,13 +42,13 @@ struct TaskResult {
   std::string bytes;  // the result, or the error message
 };
 
-void put_u64(std::string& out, std::uint64_t v) {
+[[maybe_unused]] void put_u64(std::string& out, std::uint64_t v) {
   char b[8];
   std::memcpy(b, &v, 8);
   out.append(b, 8);
 }
 
-std::uint64_t get_u64(const std::string& in, std::size_t& at) {
+[[maybe_unused]] std::uint64_t get_u64(const std::string& in, std::size_t& at) {
   if (at + 8 > in.size()) throw std::runtime_error("MpiPool: truncated result message");
   std::uint64_t v;
   std::memcpy(&v, in.data() + at, 8);
