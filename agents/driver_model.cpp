@@ -1,8 +1,9 @@
-// IDM (see driver_model.h).
+// IDM and the driver-model registry (see driver_model.h).
 #include "agents/driver_model.h"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace efsim::agents {
 
@@ -17,6 +18,44 @@ double idm_acceleration(const BehaviorPreset& b, double v, double v0, const Lead
     acc -= a * (s_star / leader.gap) * (s_star / leader.gap);
   }
   return std::clamp(acc, -b.max_braking_mps2, a);
+}
+
+// The registry: one line per model; each factory lives in the model's own
+// file (driver_<name>.cpp).
+DriverModelInfo idm_model();
+DriverModelInfo krauss_model();
+
+const std::vector<DriverModelInfo>& driver_models() {
+  static const std::vector<DriverModelInfo> all{
+      idm_model(),
+      krauss_model(),
+  };
+  return all;
+}
+
+const DriverModelInfo* find_driver_model(const std::string& name) {
+  for (const auto& m : driver_models())
+    if (name == m.name) return &m;
+  return nullptr;
+}
+
+std::string driver_model_names() {
+  std::string out;
+  for (const auto& m : driver_models()) out += (out.empty() ? "" : ", ") + std::string(m.name);
+  return out;
+}
+
+std::unique_ptr<DriverModel> make_driver_model(const BehaviorPreset& preset) {
+  const DriverModelInfo* m = find_driver_model(preset.model);
+  if (!m) throw std::invalid_argument("no driver model '" + preset.model + "' (known: " + driver_model_names() + ")");
+  return m->make(preset);
+}
+
+double driver_param(const BehaviorPreset& preset, const DriverModelInfo& model, const std::string& name) {
+  if (const auto it = preset.params.find(name); it != preset.params.end()) return it->second;
+  for (const auto& p : model.params)
+    if (name == p.name) return p.def;
+  throw std::invalid_argument(std::string("driver model '") + model.name + "' has no parameter '" + name + "'");
 }
 
 }  // namespace efsim::agents

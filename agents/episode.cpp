@@ -17,6 +17,16 @@ const char* outcome_name(Outcome o) {
   return "?";
 }
 
+std::string collision_text(const Collision& c) {
+  return c.vehicle + " " + std::to_string(c.vehicle_id) + " hit " + c.hit + " " + std::to_string(c.hit_id);
+}
+
+std::string outcome_text(const EpisodeResult& r) {
+  std::string out = outcome_name(r.outcome);
+  if (r.outcome == Outcome::collision) out += " (" + collision_text(r.collision) + ")";
+  return out;
+}
+
 EgoPolicy parse_ego_policy(const std::string& name) {
   if (name == "modia") return EgoPolicy::modia;
   if (name == "always-go") return EgoPolicy::always_go;

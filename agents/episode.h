@@ -53,14 +53,28 @@ struct TraceRow {
   double nearest_rival_distance = 0;  // centre-to-centre; inf when there is no rival
 };
 
+// What an episode that ended in a collision ran into (issue 12: occluders
+// are solid). `vehicle` hit `hit`: the ego a rival, the ego a parked car or
+// building, or a rival a parked car or building (that also ends the episode).
+struct Collision {
+  std::string vehicle;  // "ego" | "rival"
+  int vehicle_id = -1;  // sim::World body id
+  std::string hit;      // "rival" | "parked_car" | "building"
+  int hit_id = -1;      // sim::World body id
+};
+std::string collision_text(const Collision& c);  // e.g. "ego 1 hit parked_car 0"
+
 struct EpisodeResult {
   std::string env;
   std::uint64_t seed = 0;
   Outcome outcome = Outcome::timeout;
+  Collision collision;  // set when outcome == collision
   EpisodeMetrics metrics;
   planner::EpisodeHistory history;
   std::vector<TraceRow> trace;
 };
+// outcome_name, and for a collision what was hit: "collision (ego 1 hit parked_car 0)".
+std::string outcome_text(const EpisodeResult& r);
 
 struct EpisodeOptions {
   EgoPolicy policy = EgoPolicy::modia;

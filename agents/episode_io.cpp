@@ -78,6 +78,9 @@ std::string episode_json(const EpisodeResult& r, const std::string& world, const
   j["model"] = model;
   j["policy"] = ego_policy_name(policy);
   j["outcome"] = outcome_name(r.outcome);
+  if (r.outcome == Outcome::collision)  // what was hit (issue 12: occluders are solid)
+    j["collision"] = {{"vehicle", r.collision.vehicle}, {"vehicle_id", r.collision.vehicle_id},
+                      {"hit", r.collision.hit}, {"hit_id", r.collision.hit_id}};
   auto& m = j["metrics"];
   const auto finite = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
   m["min_distance"] = finite(r.metrics.min_distance);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -63,6 +64,25 @@ Leader leader_ahead(const Ego& ego, int ego_id, const Traffic& traffic, const Sc
     if (!best.present || gap < best.gap) best = {true, gap, r.speed * cosd};
   }
   return best;
+}
+
+const char* role_name(sim::BodyRole r) {
+  switch (r) {
+    case sim::BodyRole::ego: return "ego";
+    case sim::BodyRole::rival: return "rival";
+    case sim::BodyRole::parked_car: return "parked_car";
+    case sim::BodyRole::building: break;
+  }
+  return "building";
+}
+
+// The first occluder `box` overlaps, or -1.
+int occluder_hit(const sim::OrientedBox& box, const Traffic& traffic) {
+  for (const auto& [id, o] : traffic.occluders()) {
+    const double reach = 0.5 * (box.length + box.width + o.length + o.width);
+    if ((o.pose.p - box.pose.p).norm() < reach && sim::overlaps(o, box)) return id;
+  }
+  return -1;
 }
 
 planner::ModiaConfig modia_config(const Scenario& sc) {
@@ -136,6 +156,15 @@ struct EpisodeStepper::State {
         modia(model, policy, modia_config(scenario)),
         period(decision_steps(scenario.episode, scenario.modia)),
         explorer(o.exploration, seed, e.name) {
+    // Spawning never places a vehicle inside a parked car or building.
+    for (const auto& [id, box] : traffic.occluders())
+      if (sim::overlaps(box, ego.footprint())) {
+        std::ostringstream msg;
+        msg << sc.source << ": <ego>: the ego's start (route '" << sc.ego.route << "', start_before_line_m "
+            << sc.ego.start_before_line_m << ") overlaps the " << role_name(world.role(id)) << " at ("
+            << box.pose.p.x << ", " << box.pose.p.y << ") of visibility '" << env.visibility << "'";
+        throw std::invalid_argument(msg.str());
+      }
     traffic.set_ego_path(route, sc.ego.length_m, sc.ego.width_m, ego.stop_line_s());
     traffic.spawn_initial(rng, {ego_id, ego.footprint(), ego.speed()});
     perception.emplace(sc, world, traffic, ego, ego_id);
@@ -297,6 +326,19 @@ planner::Action EpisodeStepper::advance(planner::Action wanted) {
     }
   }
   s.min_dist = std::min(s.min_dist, nearest);
+  // Occluders are solid: the ego or a rival driving into one is a collision.
+  Collision hit;
+  if (collided) {
+    hit = {"ego", s.ego_id, "rival", collided_with};
+  } else if (const int o = occluder_hit(ego_box, s.traffic); o >= 0) {
+    hit = {"ego", s.ego_id, role_name(s.world.role(o)), o};
+  } else {
+    for (const auto& r : s.traffic.rivals())
+      if (const int o2 = occluder_hit(r.box, s.traffic); o2 >= 0) {
+        hit = {"rival", r.id, role_name(s.world.role(o2)), o2};
+        break;
+      }
+  }
   {
     std::vector<PathState> rs;
     rs.reserve(s.traffic.rivals().size());
@@ -362,9 +404,10 @@ planner::Action EpisodeStepper::advance(planner::Action wanted) {
   s.k = k + 1;
   s.observed = s.decided = false;
 
-  if (collided) {
+  if (hit.hit_id >= 0) {
     s.res.metrics.collisions = 1;
     s.res.outcome = Outcome::collision;
+    s.res.collision = hit;
     s.finish();
   } else if ((c.p - s.goal).norm() <= sc.episode.goal_radius_m) {
     s.res.outcome = Outcome::goal;

@@ -7,6 +7,15 @@
 
 namespace efsim::agents {
 
+const char* route_rule_name(RouteRule r) {
+  switch (r) {
+    case RouteRule::stop: return "stop";
+    case RouteRule::yield: return "yield";
+    case RouteRule::priority: break;
+  }
+  return "priority";
+}
+
 const RouteDesc& Scenario::ego_route() const {
   for (const auto& r : ego_routes)
     if (r.id == ego.route) return r;

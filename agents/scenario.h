@@ -5,6 +5,7 @@
 // default below is the documented default of the world file
 // (worlds/README.md); the shipped worlds/t_intersection.xml spells them all.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,12 +22,21 @@ struct LaneDesc {
   bool through = false;  // part of the through road: sight samples are taken along it
 };
 
+// The traffic rule of a rival route at the junction (agents/traffic_rules.h):
+// priority: drive on (the paper's rivals); stop: come to a full stop at the
+// route's stop line, then gap acceptance; yield: gap acceptance on the
+// approach, stopping at the line only when the gap is too short.
+enum class RouteRule { priority, stop, yield };
+const char* route_rule_name(RouteRule r);  // "priority" | "stop" | "yield"
+
 // A path a vehicle follows, as a dense polyline (arcs already sampled).
 struct RouteDesc {
   std::string id;
   std::vector<sim::Vec2> points;
   double weight = 1.0;   // relative probability of a (re)spawned rival taking it
   double width = 2.8;    // m, corridor: a rival reacts to what overlaps this band along its path
+  RouteRule rule = RouteRule::priority;  // rival routes only
+  double stop_s = -1;    // m along the route: its stop line (stop and yield; -1 for priority)
 };
 
 // A static body that hides the road: a parked car or a building.
@@ -42,9 +52,13 @@ struct DensityPreset {
   int vehicles = 5;  // rivals kept alive within the traffic radius
 };
 
-// One driver behavior: desired speed range and IDM parameters.
+// One driver behavior: desired speed range, the driver model
+// (agents/driver_model.h) with its parameters, and gap acceptance at
+// stop/yield-controlled routes (agents/traffic_rules.h).
 struct BehaviorPreset {
   std::string name;                  // cautious | normal | aggressive
+  std::string model = "idm";         // driver model name (registry: agents/driver_model.cpp)
+  std::map<std::string, double> params;  // the model's own parameters (unset: the model's default)
   double speed_min_kmh = 20, speed_max_kmh = 25;
   double headway_s = 1.5;            // IDM time headway T
   double min_gap_m = 2.0;            // IDM jam distance s0
@@ -53,6 +67,9 @@ struct BehaviorPreset {
   double max_braking_mps2 = 6.0;     // hard limit on deceleration
   double reaction_delay_s = 0.5;     // a new obstacle in the path is reacted to after this
   double accel_exponent = 4.0;       // IDM delta
+  // Gap acceptance (rivals on stop and yield routes):
+  double critical_gap_s = 4.0;       // go only if no priority vehicle reaches the junction within this
+  double stop_time_s = 1.0;          // standstill at a stop line before gap acceptance (rule stop)
 };
 
 struct TrafficSettings {
@@ -63,6 +80,8 @@ struct TrafficSettings {
   int spawn_attempts = 200;        // random tries per rival at episode start
   double lookahead_m = 80;         // how far along its path a rival looks for obstacles
   double yield_ego_speed_mps = 0;  // rivals yield to an ego past the stop line moving at least this fast (0: also standing)
+  double stop_speed_mps = 0.1;     // a rival at or below this speed ...
+  double stop_window_m = 2.0;      // ... with its front at most this far before its stop line has stopped there
 };
 
 struct PerceptionSettings {

@@ -19,14 +19,16 @@ double half_extent(const sim::OrientedBox& b, sim::Vec2 n) {
 }  // namespace
 
 Traffic::Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int count, sim::World& world)
-    : scenario_(&scenario), behavior_(behavior), count_(count), world_(&world) {
+    : scenario_(&scenario), behavior_(behavior), count_(count), world_(&world), rules_(scenario, {}, {}) {
+  make_driver_model(behavior);  // an unknown model fails here, not at the first spawn
   for (const auto& r : scenario.rival_routes) {
     routes_.emplace_back(r.points);
     route_width_.push_back(r.width);
     weights_.push_back(r.weight);
   }
   for (auto role : {sim::BodyRole::parked_car, sim::BodyRole::building})
-    for (int id : world.ids(role)) occluders_.push_back(world.box(id));
+    for (int id : world.ids(role)) occluders_.emplace_back(id, world.box(id));
+  rules_ = TrafficRules(scenario, routes_, route_width_);
 }
 
 sim::OrientedBox Traffic::box_at(int route, double s) const {
@@ -101,7 +103,7 @@ bool Traffic::spot_free(const sim::OrientedBox& box, const Obstacle& ego, double
   for (const auto& r : rivals_)
     if ((r.box.pose.p - box.pose.p).norm() < reach && sim::gap(r.box, box) < clearance) return false;
   if (ego.id >= 0 && sim::gap(ego.box, box) < clearance) return false;
-  for (const auto& o : occluders_)
+  for (const auto& [id, o] : occluders_)
     if (sim::overlaps(o, box)) return false;
   return true;
 }
@@ -113,6 +115,8 @@ void Traffic::add_rival(int route, double s, double speed, double desired) {
   r.speed = speed;
   r.desired_speed = desired;
   r.box = box_at(route, s);
+  r.rule = rules_.spawn_state(route, s);
+  r.driver = make_driver_model(behavior_);
   r.id = world_->add_vehicle(r.box, scenario_->traffic.rival_height_m, sim::BodyRole::rival);
   rivals_.push_back(std::move(r));
 }
@@ -150,7 +154,7 @@ void Traffic::spawn_initial(Rng& rng, const Obstacle& ego) {
       const auto box = box_at(route, s);
       if (!spot_free(box, ego, clear)) continue;
       const double v0 = uniform(rng, behavior_.speed_min_kmh, behavior_.speed_max_kmh) / 3.6;
-      add_rival(route, s, v0, v0);
+      add_rival(route, s, rules_.spawn_speed(route, s, v0, behavior_), v0);
       break;
     }
   }
@@ -226,7 +230,21 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
     }
     r.noticed = std::move(noticed);
     r.fresh = false;
-    acc[i] = idm_acceleration(behavior_, r.speed, r.desired_speed, lead);
+    // Parked cars and buildings never move: no reaction delay.
+    for (const auto& [id, box] : occluders_) {
+      const Leader l = in_path(r, {id, box, 0.0});
+      if (l.present && (!lead.present || l.gap < lead.gap)) lead = l;
+    }
+    if (rules_.any()) {
+      bool ego_blocks = false;
+      if (ego.id >= 0 && ego.pulling_out && r.route < static_cast<int>(conflicts_.size())) {
+        const Conflict& c = conflicts_[r.route];
+        ego_blocks = c.any && ego.route_s < c.ego_out;
+      }
+      const Leader h = rules_.hold(i, rivals_, t, ego_blocks, behavior_);
+      if (h.present && (!lead.present || h.gap < lead.gap)) lead = h;
+    }
+    acc[i] = r.driver->acceleration(r.speed, r.desired_speed, lead, dt, rng);
   }
   // Pass 3: move, and retire rivals that left the area.
   std::vector<Rival> kept;
@@ -244,6 +262,7 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
     }
     r.box = box_at(r.route, r.s);
     world_->set_pose(r.id, r.box.pose);
+    rules_.after_move(r, t);
     kept.push_back(std::move(r));
   }
   rivals_ = std::move(kept);
@@ -262,7 +281,7 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
       const Leader l = in_path(probe, {o.id, o.box, o.speed});
       if (l.present && l.gap < behavior_.min_gap_m + v0 * behavior_.headway_s * 2) v = std::min(v, o.speed);
     }
-    add_rival(route, 0.0, v, v0);
+    add_rival(route, 0.0, rules_.spawn_speed(route, 0.0, v, behavior_), v0);
     --pending_;
   }
 }

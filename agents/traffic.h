@@ -1,15 +1,20 @@
 // Rival traffic: the density's number of rivals spawned at random free spots
-// along the rival routes at episode start, moved by the IDM along their
-// paths (reacting, after their reaction delay, to other rivals and to the
-// ego when its footprint is in their lane corridor ahead; never to the stop
-// sign), and respawned at a route entry when they leave the traffic area.
+// along the rival routes at episode start, moved by the behavior's driver
+// model (agents/driver_model.h, one instance per rival; IDM by default)
+// along their paths (reacting, after their reaction delay, to other rivals
+// and to the ego when its footprint is in their lane corridor ahead, at
+// once to a parked car or building in it, and to their route's traffic
+// rule: agents/traffic_rules.h), and respawned at a route entry when they
+// leave the traffic area.
 // Every rival is a kinematic body of the sim::World; its id is the body id
 // (a respawned rival is a new body with a new id).
 #pragma once
+#include <memory>
 #include <utility>
 #include <vector>
 
 #include "agents/driver_model.h"
+#include "agents/traffic_rules.h"
 #include "agents/random.h"
 #include "agents/scenario.h"
 #include "sim/geometry.h"
@@ -28,6 +33,8 @@ struct Rival {
   // Obstacles in the path and since when (the reaction delay starts there).
   std::vector<std::pair<int, double>> noticed;
   bool fresh = true;      // just spawned: already knows what is ahead
+  RuleState rule;         // progress through its route's traffic rule
+  std::shared_ptr<DriverModel> driver;  // its own driver-model instance
 };
 
 // Something a rival may have to react to.
@@ -70,6 +77,10 @@ class Traffic {
   // zone's near edge on the rival route}; {-1, -1} when the paths never meet.
   std::pair<double, double> conflict_zone(int route) const;
   const std::vector<sim::Polyline>& routes() const { return routes_; }
+  const TrafficRules& rules() const { return rules_; }
+  // Ids of the parked cars and buildings in the world, with their boxes
+  // (rivals brake for those in their corridor).
+  const std::vector<std::pair<int, sim::OrientedBox>>& occluders() const { return occluders_; }
   int pending() const { return pending_; }  // rivals waiting for a free entry
 
   // The first obstacle in `r`'s corridor ahead (nearest gap), or nothing;
@@ -101,7 +112,8 @@ class Traffic {
   std::vector<double> route_width_;
   std::vector<double> weights_;
   std::vector<Rival> rivals_;
-  std::vector<sim::OrientedBox> occluders_;
+  std::vector<std::pair<int, sim::OrientedBox>> occluders_;
+  TrafficRules rules_;
   int pending_ = 0;
 };
 

@@ -5,6 +5,8 @@
 
 #include <tinyxml2.h>
 
+#include "agents/driver_model.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -218,6 +220,13 @@ agents::RouteDesc read_route(Elem& e, const std::string& file, double arc_step) 
 
 void read_behavior(Elem& e, agents::BehaviorPreset& b) {
   b.name = e.text("name", "", true);
+  b.model = e.text("model", b.model);
+  const agents::DriverModelInfo* model = agents::find_driver_model(b.model);
+  if (!model)
+    e.fail(e.tag() + " attribute 'model': no driver model '" + b.model + "' (known: " + agents::driver_model_names() + ")");
+  for (const auto& p : model->params) b.params[p.name] = e.num(p.name, p.def, p.lo, p.hi);
+  b.critical_gap_s = e.nonneg("critical_gap_s", b.critical_gap_s, 60);
+  b.stop_time_s = e.nonneg("stop_time_s", b.stop_time_s, 60);
   b.speed_min_kmh = e.length("speed_min_kmh", b.speed_min_kmh, 300);
   b.speed_max_kmh = e.length("speed_max_kmh", b.speed_max_kmh, 300);
   if (b.speed_max_kmh < b.speed_min_kmh) e.fail(e.tag() + " attribute 'speed_max_kmh': must be >= speed_min_kmh");
@@ -287,8 +296,29 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         if (role != "ego" && role != "rival") re.fail("<route> attribute 'role': want ego or rival, got '" + role + "'");
         const double weight = re.prob("weight", 1.0);
         unique_name(re, "route id", re.text("id", "", true));
+        const std::string rule = re.text("rule", "priority");
+        const bool has_stop = re.has("stop_s_m");
+        const double stop_s = re.num("stop_s_m", -1, 0, kInf, true);
         auto route = read_route(re, file, arc_step);
         route.weight = weight;
+        if (re.has("rule") && role == "ego")
+          re.fail("<route role=\"ego\"> attribute 'rule': only rival routes have a rule (the ego's is its <stop_line>)");
+        if (rule == "stop") route.rule = agents::RouteRule::stop;
+        else if (rule == "yield") route.rule = agents::RouteRule::yield;
+        else if (rule != "priority")
+          re.fail("<route> attribute 'rule': want priority, stop or yield, got '" + rule + "'");
+        if (route.rule == agents::RouteRule::priority && has_stop)
+          re.fail("<route> attribute 'stop_s_m': only with rule=\"stop\" or rule=\"yield\"");
+        if (route.rule != agents::RouteRule::priority) {
+          if (!has_stop) re.fail("<route id='" + route.id + "'> rule=\"" + rule + "\": missing attribute 'stop_s_m'");
+          const double len = sim::Polyline(route.points).length();
+          if (stop_s >= len) {
+            std::ostringstream msg;
+            msg << "<route> attribute 'stop_s_m': must be < the route's length " << len << " m, got " << stop_s;
+            re.fail(msg.str());
+          }
+          route.stop_s = stop_s;
+        }
         re.finish(false);
         (role == "ego" ? sc.ego_routes : sc.rival_routes).push_back(std::move(route));
       }
@@ -337,6 +367,8 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       t.spawn_attempts = e.integer("spawn_attempts", t.spawn_attempts, 1, 1e6);
       t.lookahead_m = e.length("lookahead_m", t.lookahead_m, 1000);
       t.yield_ego_speed_mps = e.nonneg("yield_ego_speed_mps", t.yield_ego_speed_mps, 100);
+      t.stop_speed_mps = e.length("stop_speed_mps", t.stop_speed_mps, 10);
+      t.stop_window_m = e.length("stop_window_m", t.stop_window_m, 100);
       e.finish();
     } else if (n == "perception") {
       auto& p = sc.perception;

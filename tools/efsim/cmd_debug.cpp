@@ -69,7 +69,7 @@ void trace_command(const TraceArgs& a) {
   agents::write_file_atomic(out, traced.jsonl);
   const auto& r = traced.result;
   std::printf("%s seed %llu: %zu planner steps, %s after %.2f s -> %s\n", r.env.c_str(),
-              static_cast<unsigned long long>(r.seed), traced.steps.size(), agents::outcome_name(r.outcome),
+              static_cast<unsigned long long>(r.seed), traced.steps.size(), agents::outcome_text(r).c_str(),
               r.metrics.total_time, a.out.c_str());
 }
 

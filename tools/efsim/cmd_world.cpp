@@ -69,7 +69,7 @@ void run_command(const RunArgs& a) {
   agents::write_file_atomic(dir / "episode.json", agents::episode_json(r, a.world, model->label, policy));
   std::printf("%s seed %llu (%s): %s after %.2f s, min distance %.2f m, discomfort %.2f, time taken %.2f s\n",
               r.env.c_str(), static_cast<unsigned long long>(r.seed), agents::ego_policy_name(policy),
-              agents::outcome_name(r.outcome), r.metrics.total_time, r.metrics.min_distance, r.metrics.discomfort,
+              agents::outcome_text(r).c_str(), r.metrics.total_time, r.metrics.min_distance, r.metrics.discomfort,
               r.metrics.time_taken);
 }
 
