@@ -201,6 +201,7 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
   }
   // Pass 2: IDM on the nearest obstacle noticed for at least the reaction delay.
   std::vector<double> acc(n, 0.0);
+  std::vector<char> held(n, 0);  // held at its stop line by its route's rule this step
   for (std::size_t i = 0; i < n; ++i) {
     Rival& r = rivals_[i];
     std::vector<std::pair<int, Leader>> obstacles;
@@ -242,6 +243,7 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
         ego_blocks = c.any && ego.route_s < c.ego_out;
       }
       const Leader h = rules_.hold(i, rivals_, t, ego_blocks, behavior_);
+      held[i] = h.present;
       if (h.present && (!lead.present || h.gap < lead.gap)) lead = h;
     }
     acc[i] = r.driver->acceleration(r.speed, r.desired_speed, lead, dt, rng);
@@ -251,8 +253,15 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
   kept.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     Rival& r = rivals_[i];
-    const double v1 = std::max(0.0, r.speed + acc[i] * dt);
-    r.s += 0.5 * (r.speed + v1) * dt;
+    double v1 = std::max(0.0, r.speed + acc[i] * dt);
+    double s1 = r.s + 0.5 * (r.speed + v1) * dt;
+    // A driver model may creep a few cm past its standstill gap: a held
+    // rival's front never passes its line.
+    if (held[i] && s1 > rules_.line_center_s(r) - 1e-3) {
+      s1 = std::max(r.s, rules_.line_center_s(r) - 1e-3);  // 1 mm short: it stopped, not passed
+      v1 = 0;
+    }
+    r.s = s1;
     r.accel = (v1 - r.speed) / dt;
     r.speed = v1;
     if (r.s >= routes_[r.route].length()) {

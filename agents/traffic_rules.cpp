@@ -112,7 +112,7 @@ Leader TrafficRules::hold(std::size_t i, std::vector<Rival>& rivals, double t, b
   if (ri.rule == RouteRule::priority || r.rule.passed || r.rule.committed) return {};
   const double to_line = ri.stop_s - (r.s + 0.5 * r.box.length);
   if (to_line > scenario_->traffic.lookahead_m) return {};
-  const Leader line{true, std::max(0.0, to_line) + b.min_gap_m, 0.0};
+  const Leader line{true, std::max(0.0, to_line - kLineMargin + b.min_gap_m), 0.0};
   if (ri.rule == RouteRule::stop) {
     if (!r.rule.stopped || t - r.rule.stopped_at + 1e-9 < b.stop_time_s) return line;
     if (ego_blocks || !clear(i, rivals, b)) return line;
@@ -130,6 +130,8 @@ Leader TrafficRules::hold(std::size_t i, std::vector<Rival>& rivals, double t, b
   if (to_line <= scenario_->traffic.stop_window_m) r.rule.committed = true;
   return {};
 }
+
+double TrafficRules::line_center_s(const Rival& r) const { return info_[r.route].stop_s - 0.5 * r.box.length; }
 
 void TrafficRules::after_move(Rival& r, double t) const {
   const RouteInfo& ri = info_[r.route];

@@ -37,6 +37,10 @@ namespace efsim::agents {
 
 struct Rival;
 
+// m: a held rival aims to stop this far before its line (a driver model
+// approaches its jam distance from above and may overshoot it slightly).
+inline constexpr double kLineMargin = 0.5;
+
 // One rival's progress through its rule.
 struct RuleState {
   bool passed = false;     // front past the stop line (or spawned past it)
@@ -61,10 +65,13 @@ class TrafficRules {
   double spawn_speed(int route, double s, double speed, const BehaviorPreset& b) const;
 
   // The stop line as a standing leader (gap from the front to the line plus
-  // min_gap_m, so the driver model's jam distance ends at the line) for
+  // min_gap_m less kLineMargin, so the driver model's jam distance ends just
+  // before the line; Traffic also never moves a held rival's front past it) for
   // rivals[i] at time t, or none; marks the rival committed when it accepts.
   // `ego_blocks`: the ego is pulling out through this rival's conflict zone.
   Leader hold(std::size_t i, std::vector<Rival>& rivals, double t, bool ego_blocks, const BehaviorPreset& b) const;
+  // The centre arc length at which rival r's front is at its route's stop line.
+  double line_center_s(const Rival& r) const;
   // After the rival moved during the step that started at t: passed / stopped.
   void after_move(Rival& r, double t) const;
 
