@@ -221,6 +221,7 @@ TraceHeader parse_header(const LineContext& c, const nlohmann::ordered_json& j) 
   h.policy = text(c, j, "policy");
   h.model = text(c, j, "model");
   h.outcome = text(c, j, "outcome");
+  if (j.contains("collision")) h.collision = text(c, j, "collision");
   h.total_time = number(c, j, "total_time");
   h.dt = number(c, j, "dt");
   if (!(h.dt > 0)) c.fail("field 'dt' must be > 0");
@@ -305,6 +306,7 @@ std::string trace_header_line(const TraceHeader& h) {
   out["policy"] = h.policy;
   out["model"] = h.model;
   out["outcome"] = h.outcome;
+  if (!h.collision.empty()) out["collision"] = h.collision;
   out["total_time"] = h.total_time;
   out["dt"] = h.dt;
   out["stop_hold_s"] = h.stop_hold_s;

@@ -65,6 +65,7 @@ struct TraceHeader {
   std::string world, env, policy, model;  // model: "" = the prior
   std::uint64_t seed = 0;
   std::string outcome;     // goal | collision | deadlock | timeout
+  std::string collision;   // what was hit, e.g. "ego 1 hit parked_car 0" (optional field; "" unless a collision)
   double total_time = 0;   // s
   double dt = 0;           // s, one planner step
   double stop_hold_s = 0;  // s the ego must stand at the stop line before the release

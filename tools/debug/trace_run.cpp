@@ -18,6 +18,7 @@ TraceHeader trace_header(const agents::Scenario& sc, const agents::EnvSelection&
   h.policy = a.policy;
   h.model = a.model;
   h.outcome = agents::outcome_name(result.outcome);
+  if (result.outcome == agents::Outcome::collision) h.collision = agents::collision_text(result.collision);
   h.total_time = result.metrics.total_time;
   h.dt = sc.episode.dt_s;
   h.stop_hold_s = sc.modia.stop_hold_s;
