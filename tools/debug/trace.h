@@ -5,8 +5,9 @@
 // the records; to_json / parse_trace turn them into JSON Lines and back.
 //
 // Trace format version 2 (written since efsim view): the first line is a
-// header {"efsim_trace": 2, world, env, seed, policy, model, outcome,
-// total_time, dt, stop_hold_s, geometry {...}} with the static scene (lanes, stop line,
+// header {"efsim_trace": 2, world, env, seed, policy, model, outcome, [collision],
+// total_time, dt, stop_hold_s, geometry {...}} ("collision": what was hit, only
+// when the outcome is one) with the static scene (lanes, stop line,
 // junction box, occluders, ego route and size, sight sample points), and
 // every step line also carries the ground truth the viewer draws: "rivals"
 // (true poses, sizes, speeds, behaviors after the step), "eye" (the ego's
