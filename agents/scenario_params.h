@@ -28,6 +28,8 @@ inline constexpr Param<BehaviorPreset> kBehaviorParams[] = {
     {"max_braking_mps2", &BehaviorPreset::max_braking_mps2, 0, 20, "m/s²", "hard limit on deceleration", Lower::open},
     {"reaction_delay_s", &BehaviorPreset::reaction_delay_s, 0, 10, "s", "a new obstacle in the path is reacted to after this"},
     {"accel_exponent", &BehaviorPreset::accel_exponent, 0, 20, "", "IDM exponent δ", Lower::open},
+    {"critical_gap_s", &BehaviorPreset::critical_gap_s, 0, 60, "s", "gap acceptance on stop/yield routes: go only if no priority vehicle reaches the junction within this"},
+    {"stop_time_s", &BehaviorPreset::stop_time_s, 0, 60, "s", "standstill at a stop line before gap acceptance (rule stop)"},
 };
 
 // <traffic>
@@ -39,6 +41,8 @@ inline constexpr Param<TrafficSettings> kTrafficParams[] = {
     {"spawn_attempts", &TrafficSettings::spawn_attempts, 1, 1e6, "", "random tries per rival at episode start"},
     {"lookahead_m", &TrafficSettings::lookahead_m, 0, 1000, "m", "how far along its path a rival looks for obstacles", Lower::open},
     {"yield_ego_speed_mps", &TrafficSettings::yield_ego_speed_mps, 0, 100, "m/s", "rivals give way to an ego past the stop line moving at least this fast (0: also when it stands there)"},
+    {"stop_speed_mps", &TrafficSettings::stop_speed_mps, 0, 10, "m/s", "a rival on a stop/yield route has stopped at its line at or below this speed ...", Lower::open},
+    {"stop_window_m", &TrafficSettings::stop_window_m, 0, 100, "m", "... with its front at most this far before the line", Lower::open},
 };
 
 // <perception>

@@ -5,8 +5,9 @@
 // the records; to_json / parse_trace turn them into JSON Lines and back.
 //
 // Trace format version 2 (written since efsim view): the first line is a
-// header {"efsim_trace": 2, world, env, seed, policy, model, outcome,
-// total_time, dt, stop_hold_s, geometry {...}} with the static scene (lanes, stop line,
+// header {"efsim_trace": 2, world, env, seed, policy, model, outcome, [collision],
+// total_time, dt, stop_hold_s, geometry {...}} ("collision": what was hit, only
+// when the outcome is one) with the static scene (lanes, stop line,
 // junction box, occluders, ego route and size, sight sample points), and
 // every step line also carries the ground truth the viewer draws: "rivals"
 // (true poses, sizes, speeds, behaviors after the step), "eye" (the ego's
@@ -65,6 +66,7 @@ struct TraceHeader {
   std::string world, env, policy, model;  // model: "" = the prior
   std::uint64_t seed = 0;
   std::string outcome;     // goal | collision | deadlock | timeout
+  std::string collision;   // what was hit, e.g. "ego 1 hit parked_car 0" (optional field; "" unless a collision)
   double total_time = 0;   // s
   double dt = 0;           // s, one planner step
   double stop_hold_s = 0;  // s the ego must stand at the stop line before the release
