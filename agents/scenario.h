@@ -27,6 +27,11 @@ struct RouteDesc {
   std::vector<sim::Vec2> points;
   double weight = 1.0;   // relative probability of a (re)spawned rival taking it
   double width = 2.8;    // m, corridor: a rival reacts to what overlaps this band along its path
+  // The traffic rule a rival on this route obeys (issue 12 item 2; the
+  // behaviour is agents/traffic's): "priority" (default), "stop" or "yield",
+  // with its own stop line at stop_s_m metres along the route.
+  std::string rule = "priority";
+  double stop_s_m = 0;
 };
 
 // A static body that hides the road: a parked car or a building.

@@ -16,6 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "worlds/world_sanity.h"
+
 namespace efsim::worlds {
 namespace {
 
@@ -231,6 +233,8 @@ void read_behavior(Elem& e, agents::BehaviorPreset& b) {
 }
 
 void read_world(Elem& root, const std::string& file, Scenario& sc) {
+  WorldLines lines;
+  lines.world = root.xml()->GetLineNum();
   sc.name = root.text("name", "world");
   root.num("version", 1, 1, 1);
   root.finish(false);
@@ -278,6 +282,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       if ((sc.stop_line_a - sc.stop_line_b).norm() <= 0) e.fail("<stop_line>: zero length");
       e.finish();
       have_stop = true;
+      lines.stop_line = c->GetLineNum();
     } else if (n == "routes") {
       const double arc_step = e.num("arc_step", 0.5, kMinSpacing, 100);
       e.finish(false);
@@ -286,9 +291,18 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         const std::string role = re.text("role", "rival");
         if (role != "ego" && role != "rival") re.fail("<route> attribute 'role': want ego or rival, got '" + role + "'");
         const double weight = re.prob("weight", 1.0);
+        const std::string rule = re.text("rule", "priority");
+        if (rule != "stop" && rule != "yield" && rule != "priority")
+          re.fail("<route> attribute 'rule': want stop, yield or priority, got '" + rule + "'");
+        if (rule != "priority" && !re.has("stop_s_m"))
+          re.fail("<route> attribute 'stop_s_m': required with rule=\"" + rule + "\" (the route's own stop line)");
+        const double stop_s = re.nonneg("stop_s_m", 0, kMaxCoord);
         unique_name(re, "route id", re.text("id", "", true));
         auto route = read_route(re, file, arc_step);
         route.weight = weight;
+        route.rule = rule;
+        route.stop_s_m = stop_s;
+        lines.routes[route.id] = r->GetLineNum();
         re.finish(false);
         (role == "ego" ? sc.ego_routes : sc.rival_routes).push_back(std::move(route));
       }
@@ -305,6 +319,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         d.visibility = vis;
         oe.finish();
         sc.occluders.push_back(d);
+        lines.occluders.push_back(o->GetLineNum());
       }
     } else if (n == "environments") {
       e.finish(false);
@@ -362,6 +377,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
     } else if (n == "ego") {
       auto& g = sc.ego;
       g.route = e.text("route", g.route);
+      lines.ego = c->GetLineNum();
       g.start_before_line_m = e.nonneg("start_before_line_m", g.start_before_line_m, 1000);
       g.start_speed_kmh = e.nonneg("start_speed_kmh", g.start_speed_kmh, 300);
       g.go_speed_kmh = e.length("go_speed_kmh", g.go_speed_kmh, 300);
@@ -444,6 +460,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
   } catch (const std::invalid_argument& ex) {
     throw std::runtime_error(file + ":" + std::to_string(modia_line) + ": " + ex.what());
   }
+  check_world_sanity(sc, lines);
 }
 
 }  // namespace

@@ -62,5 +62,6 @@ void register_world_commands(CLI::App& app);       // run, generate
 void register_render_commands(CLI::App& app);      // render, policy-map, plot, report
 void register_experiment_commands(CLI::App& app);  // experiment
 void register_debug_commands(CLI::App& app);       // trace, explain
+void register_import_commands(CLI::App& app);      // import (SUMO network / OpenDRIVE -> world file)
 
 }  // namespace efsim::cli

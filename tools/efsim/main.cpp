@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   efsim::cli::register_render_commands(app);
   efsim::cli::register_experiment_commands(app);
   efsim::cli::register_debug_commands(app);
+  efsim::cli::register_import_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
