@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -244,6 +245,11 @@ std::string import_sumo_net(const std::string& net_path, const ImportOptions& o)
     return it->second.lanes[index];
   };
 
+  // Major incoming edges: those with a priority link (SUMO's 'M', '=', 'O').
+  std::set<std::string> major_in;
+  for (const auto& c : net.connections)
+    if (rule_of(c.state, "stop") == "priority" && !c.from.empty() && c.from[0] != ':') major_in.insert(c.from);
+
   // Entry links: from a normal edge into a junction.
   std::vector<Link> links;
   for (const auto& c : net.connections) {
@@ -256,7 +262,8 @@ std::string import_sumo_net(const std::string& net_path, const ImportOptions& o)
                           std::to_string(c.to_lane));
     Link l;
     l.c = &c;
-    l.rule = rule_of(c.state, o.minor_rule);
+    // 'm' on a major road is a turn yielding to oncoming traffic, on a minor road the arm's sign.
+    l.rule = rule_of(c.state, major_in.count(c.from) ? "yield" : o.minor_rule);
     std::string via = c.via;
     for (int guard = 0; !via.empty() && guard < 16; ++guard) {
       const auto it = net.lanes.find(via);
@@ -335,19 +342,17 @@ std::string import_sumo_net(const std::string& net_path, const ImportOptions& o)
   const double jyaw = std::atan2(fwd.y, fwd.x);
 
   // Edges at this junction, and which are the major (through) road: incoming
-  // with a priority link, or outgoing towards a node whose incoming edge is.
+  // with a priority link, or reached straight on from one (netconvert's
+  // OpenDRIVE import gives the two directions of a road unrelated node ids).
   std::vector<const Edge*> at_j;
   std::map<std::string, bool> major;
   for (const auto& [id, e] : net.edges)
     if (!e.internal && (e.from == jid || e.to == jid)) at_j.push_back(&e);
-  std::map<std::string, bool> major_node;  // far node of a major incoming edge
   for (const auto& l : links)
-    if (net.edges.at(l.c->from).to == jid && l.rule == "priority") {
+    if (net.edges.at(l.c->from).to == jid && major_in.count(l.c->from)) {
       major[l.c->from] = true;
-      major_node[net.edges.at(l.c->from).from] = true;
+      if (l.c->dir == "s") major[l.c->to] = true;
     }
-  for (const auto* e : at_j)
-    if (e->from == jid && major_node.count(e->to)) major[e->id] = true;
   const bool ego_major = major.count(ego->c->from) > 0;
 
   tinyxml2::XMLDocument out;
