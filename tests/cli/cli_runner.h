@@ -44,11 +44,12 @@ struct TempDir {
   std::filesystem::path operator/(const std::string& name) const { return path / name; }
 };
 
-// Runs `efsim ARGS` through /bin/sh (ARGS is a shell-quoted string).
-inline CliResult run_efsim(const std::string& args) {
+// Runs `ENV efsim ARGS` through /bin/sh (ARGS is a shell-quoted string; ENV
+// assignments such as "PATH=/x", or empty).
+inline CliResult run_efsim_env(const std::string& env, const std::string& args) {
   TempDir tmp;
   const auto out = tmp / "stdout", err = tmp / "stderr";
-  const std::string cmd = std::string("'") + EFSIM_BINARY + "' " + args + " >'" + out.string() +
+  const std::string cmd = env + (env.empty() ? "" : " ") + "'" + EFSIM_BINARY + "' " + args + " >'" + out.string() +
                           "' 2>'" + err.string() + "' </dev/null";
   const int raw = std::system(cmd.c_str());
   CliResult r;
@@ -58,5 +59,8 @@ inline CliResult run_efsim(const std::string& args) {
   r.err = read_text(err);
   return r;
 }
+
+// Runs `efsim ARGS` through /bin/sh (ARGS is a shell-quoted string).
+inline CliResult run_efsim(const std::string& args) { return run_efsim_env("", args); }
 
 }  // namespace efsim::test
