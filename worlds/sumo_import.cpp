@@ -262,8 +262,11 @@ std::string import_sumo_net(const std::string& net_path, const ImportOptions& o)
                           std::to_string(c.to_lane));
     Link l;
     l.c = &c;
-    // 'm' on a major road is a turn yielding to oncoming traffic, on a minor road the arm's sign.
+    // On a major road a minor link ('m', or 's' at SUMO's priority_stop,
+    // which puts the stop on every minor link) is a turn yielding to oncoming
+    // traffic: a two-way stop has its signs on the minor arms only.
     l.rule = rule_of(c.state, major_in.count(c.from) ? "yield" : o.minor_rule);
+    if (major_in.count(c.from) && l.rule == "stop") l.rule = "yield";
     std::string via = c.via;
     for (int guard = 0; !via.empty() && guard < 16; ++guard) {
       const auto it = net.lanes.find(via);

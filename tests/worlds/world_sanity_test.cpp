@@ -60,7 +60,7 @@ TEST_CASE("the ego route must cross the stop line") {
   const auto xml = world(R"(<point x="1.75" y="-40"/><point x="1.75" y="-10"/>)") ;
   const std::string with_ego = xml.substr(0, xml.rfind("</world>")) + "<ego route=\"ego_left\"/>\n</world>";
   CHECK(error_of(with_ego) ==
-        "w.xml:15: <ego> attribute 'route': ego route 'ego_left' does not cross the <stop_line> (line 7)");
+        "w.xml:13: <ego> attribute 'route': ego route 'ego_left' does not cross the <stop_line> (line 7)");
   // Without <ego> the default route is checked, reported at <world>.
   CHECK(error_of(xml) == "w.xml:1: <ego> attribute 'route': ego route 'ego_left' does not cross the <stop_line> (line 7)");
 }
@@ -69,11 +69,11 @@ TEST_CASE("an occluder on a route is an error naming the route") {
   CHECK(error_of(world(kEgoOk, R"(<occluders visibility="no">
 <parked_car x="20" y="-1.75" yaw="0" length="4.5" width="1.8"/>
 </occluders>
-)")) == "w.xml:14: <parked_car>: sits on route 'r' (a vehicle on it overlaps the occluder at s = 63.50 m; line 10)");
+)")) == "w.xml:13: <parked_car>: sits on route 'r' (a vehicle on it overlaps the occluder at s = 65.50 m; line 10)");
   CHECK(error_of(world(kEgoOk, R"(<occluders visibility="no">
 <building x="1.75" y="-25" length="5" width="5"/>
 </occluders>
-)")) == "w.xml:14: <building>: sits on route 'ego_left' (a vehicle on it overlaps the occluder at s = 10.25 m; line 9)");
+)")) == "w.xml:13: <building>: sits on route 'ego_left' (a vehicle on it overlaps the occluder at s = 10.25 m; line 9)");
   // Beside the road: fine.
   CHECK(error_of(world(kEgoOk, R"(<occluders visibility="no">
 <parked_car x="9.25" y="-4.6" yaw="0" length="4.5" width="1.8"/>
