@@ -317,6 +317,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         d.box = read_box(oe);
         d.height = oe.length("height", d.role == sim::BodyRole::building ? 10.0 : 1.5, 1000);
         d.visibility = vis;
+        lines.occluder_on_route_allowed.push_back(oe.flag("allow_on_route", false));
         oe.finish();
         sc.occluders.push_back(d);
         lines.occluders.push_back(o->GetLineNum());

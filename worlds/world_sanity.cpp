@@ -71,6 +71,7 @@ void check_world_sanity(const agents::Scenario& sc, const WorldLines& lines) {
 
   for (std::size_t k = 0; k < sc.occluders.size(); ++k) {
     const auto& o = sc.occluders[k];
+    if (k < lines.occluder_on_route_allowed.size() && lines.occluder_on_route_allowed[k]) continue;
     for (const auto* group : {&sc.ego_routes, &sc.rival_routes}) {
       const bool is_ego = group == &sc.ego_routes;
       for (const auto& r : *group) {

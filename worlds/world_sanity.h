@@ -15,6 +15,9 @@ struct WorldLines {
   int world = 1, ego = 1, stop_line = 1;
   std::map<std::string, int> routes;  // route id -> line of its <route>
   std::vector<int> occluders;         // per Scenario::occluders entry
+  // Per occluder: its allow_on_route="true" (a truck parked in a lane on
+  // purpose, an obstacle the scene is about): exempt from the route check.
+  std::vector<bool> occluder_on_route_allowed;
 };
 
 // How far a route may stray from a lane's edge (m) before it is off the road:
@@ -28,7 +31,8 @@ constexpr double kRouteLaneSlack = 0.5;
 //    the world declares no lanes);
 //  - the ego route <ego route> not crossing the <stop_line> segment;
 //  - an occluder overlapping the footprint of a vehicle on any route (the
-//    ego's size on ego routes, the rivals' on rival routes).
+//    ego's size on ego routes, the rivals' on rival routes), unless it says
+//    allow_on_route="true".
 void check_world_sanity(const agents::Scenario& sc, const WorldLines& lines);
 
 }  // namespace efsim::worlds

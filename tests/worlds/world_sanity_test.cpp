@@ -74,6 +74,15 @@ TEST_CASE("an occluder on a route is an error naming the route") {
 <building x="1.75" y="-25" length="5" width="5"/>
 </occluders>
 )")) == "w.xml:13: <building>: sits on route 'ego_left' (a vehicle on it overlaps the occluder at s = 10.25 m; line 9)");
+  // On purpose (a truck parked in the lane): allowed when it says so.
+  CHECK(error_of(world(kEgoOk, R"(<occluders visibility="no">
+<parked_car x="20" y="-1.75" yaw="0" length="4.5" width="1.8" allow_on_route="true"/>
+</occluders>
+)")) == "");
+  CHECK(error_of(world(kEgoOk, R"(<occluders visibility="no">
+<parked_car x="20" y="-1.75" yaw="0" length="4.5" width="1.8" allow_on_route="maybe"/>
+</occluders>
+)")) == "w.xml:13: <parked_car> attribute 'allow_on_route': want true or false, got 'maybe'");
   // Beside the road: fine.
   CHECK(error_of(world(kEgoOk, R"(<occluders visibility="no">
 <parked_car x="9.25" y="-4.6" yaw="0" length="4.5" width="1.8"/>
