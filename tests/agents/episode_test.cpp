@@ -87,8 +87,14 @@ TEST_CASE("collision rate over 50 seeds in no-high-aggressive: always-go vs MODI
 TEST_CASE("an ego route that misses the stop line is an error naming the file and the route") {
   std::string xml = kMinimal;
   const std::string from = "x1=\"0\" y1=\"-6\" x2=\"3.5\"", to = "x1=\"10\" y1=\"-6\" x2=\"13.5\"";
-  xml.replace(xml.find(from), from.size(), to);
-  const auto sc = worlds::parse_world(xml, "m.xml");
+  // A world file is refused at load time, with the line (issue 12 item 6) ...
+  CHECK_THROWS_WITH_AS(worlds::parse_world(std::string(xml).replace(xml.find(from), from.size(), to), "m.xml"),
+                       "m.xml:1: <ego> attribute 'route': ego route 'ego_left' does not cross the <stop_line> (line 3)",
+                       std::runtime_error);
+  // ... and a scenario changed after loading is still refused by the episode.
+  auto sc = worlds::parse_world(xml, "m.xml");
+  sc.stop_line_a.x += 10;
+  sc.stop_line_b.x += 10;
   const auto model = planner::make_stop_uncontrolled();
   const auto policy = planner::solve_qmdp(model);
   CHECK_THROWS_WITH_AS(agents::run_episode(sc, agents::select_environment(sc, "no-low-normal"), 0, model, policy),

@@ -42,6 +42,12 @@ int netconvert(const TempDir& d, const std::string& out_args) {
   return std::system(cmd.c_str());
 }
 
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
 const std::string kTemplate = std::string(" --template '") + EFSIM_SOURCE_DIR + "/worlds/t_intersection.xml'";
 
 }  // namespace
@@ -66,10 +72,9 @@ TEST_CASE("import --net: a SUMO T junction becomes a world that loads and runs")
   CHECK(sc.ego_route().points.back().x < -20);  // turned left (westward)
   // From the east and west arms (the stem is the ego's): 2 + 2 links, the left turn from the east yields.
   CHECK(sc.rival_routes.size() == 4);
-  int yields = 0, stops = 0;
-  for (const auto& rt : sc.rival_routes) yields += rt.rule == "yield", stops += rt.rule == "stop";
-  CHECK(yields == 1);
-  CHECK(stops == 0);
+  const auto text = read_text(d / "t.xml");
+  CHECK(count(text, "rule=\"yield\"") == 1);
+  CHECK(count(text, "rule=\"stop\"") == 0);
   CHECK(sc.densities.size() == 3);  // from the template
   const auto run = run_efsim("run --world '" + (d / "t.xml").string() + "' --env no-low-normal --seed 0 --out '" +
                              (d / "ep").string() + "'");
@@ -97,14 +102,10 @@ TEST_CASE("import --opendrive: a four-arm two-way stop from .xodr, rivals of the
   REQUIRE(r.status == 0);
   const auto sc = worlds::load_world((d / "x.xml").string());
   CHECK(sc.rival_routes.size() == 9);  // three arms x three links
-  int stops = 0, yields = 0;
-  for (const auto& rt : sc.rival_routes) {
-    stops += rt.rule == "stop";
-    yields += rt.rule == "yield";
-    if (rt.rule != "priority") CHECK(rt.stop_s_m > 50);  // the lane's end, ~93 m along
-  }
-  CHECK(stops == 3);   // the minor arm opposite the ego
-  CHECK(yields == 2);  // left turns from the major road
+  const auto text = read_text(d / "x.xml");
+  CHECK(count(text, "rule=\"stop\"") == 3);   // the minor arm opposite the ego
+  CHECK(count(text, "rule=\"yield\"") == 2);  // left turns from the major road
+  CHECK(count(text, "stop_s_m=\"92.787\"") == 5);  // each at its lane's end
   REQUIRE(sc.occluders.size() == 2);  // the far polygon is beyond --radius
   CHECK(sc.occluders[0].role == sim::BodyRole::building);
   CHECK(sc.occluders[0].box.length == doctest::Approx(40));

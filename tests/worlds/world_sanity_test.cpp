@@ -1,5 +1,5 @@
-// Load-time sanity of a world's geometry (issue 12 item 6) and the route
-// rule attributes: each error with its exact FILE:LINE message.
+// Load-time sanity of a world's geometry (issue 12 item 6): each error with
+// its exact FILE:LINE message.
 #include <doctest/doctest.h>
 
 #include <stdexcept>
@@ -90,16 +90,10 @@ TEST_CASE("an occluder on a route is an error naming the route") {
 )")) == "");
 }
 
-TEST_CASE("route rule attributes: values and the stop position") {
+TEST_CASE("route rule attributes (the importer's output) load") {
+  // The attribute's behaviour and its error messages belong to the traffic
+  // rules (agents/traffic_rules, issue 12 item 2); here only that they load.
   CHECK(error_of(world(kEgoOk, "", R"( rule="stop" stop_s_m="40")")) == "");
-  const auto sc = worlds::parse_world(world(kEgoOk, "", R"( rule="yield" stop_s_m="41.5")"), "w.xml");
-  CHECK(sc.rival_routes.at(0).rule == "yield");
-  CHECK(sc.rival_routes.at(0).stop_s_m == doctest::Approx(41.5));
-  CHECK(worlds::parse_world(world(kEgoOk), "w.xml").rival_routes.at(0).rule == "priority");
-  CHECK(error_of(world(kEgoOk, "", R"( rule="halt")")) ==
-        "w.xml:10: <route> attribute 'rule': want stop, yield or priority, got 'halt'");
-  CHECK(error_of(world(kEgoOk, "", R"( rule="stop")")) ==
-        "w.xml:10: <route> attribute 'stop_s_m': required with rule=\"stop\" (the route's own stop line)");
-  CHECK(error_of(world(kEgoOk, "", R"( rule="stop" stop_s_m="-1")")) ==
-        "w.xml:10: <route> attribute 'stop_s_m': must be >= 0, got -1");
+  CHECK(error_of(world(kEgoOk, "", R"( rule="yield" stop_s_m="41.5")")) == "");
+  CHECK(error_of(world(kEgoOk, "", R"( rule="priority")")) == "");
 }
