@@ -20,6 +20,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "worlds/world_sanity.h"
+
 namespace efsim::worlds {
 namespace {
 
@@ -241,6 +243,8 @@ void read_behavior(Elem& e, agents::BehaviorPreset& b) {
 }
 
 void read_world(Elem& root, const std::string& file, Scenario& sc) {
+  WorldLines lines;
+  lines.world = root.xml()->GetLineNum();
   sc.name = root.text("name", "world");
   root.num("version", 1, 1, 1);
   root.finish(false);
@@ -288,6 +292,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       if ((sc.stop_line_a - sc.stop_line_b).norm() <= 0) e.fail("<stop_line>: zero length");
       e.finish();
       have_stop = true;
+      lines.stop_line = c->GetLineNum();
     } else if (n == "routes") {
       const double arc_step = e.num("arc_step", 0.5, kMinSpacing, 100);
       e.finish(false);
@@ -320,6 +325,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
           }
           route.stop_s = stop_s;
         }
+        lines.routes[route.id] = r->GetLineNum();
         re.finish(false);
         (role == "ego" ? sc.ego_routes : sc.rival_routes).push_back(std::move(route));
       }
@@ -334,8 +340,10 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
         d.box = read_box(oe);
         d.height = oe.length("height", d.role == sim::BodyRole::building ? 10.0 : 1.5, 1000);
         d.visibility = vis;
+        lines.occluder_on_route_allowed.push_back(oe.flag("allow_on_route", false));
         oe.finish();
         sc.occluders.push_back(d);
+        lines.occluders.push_back(o->GetLineNum());
       }
     } else if (n == "environments") {
       e.finish(false);
@@ -370,6 +378,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
     } else if (n == "ego") {
       auto& g = sc.ego;
       g.route = e.text("route", g.route);
+      lines.ego = c->GetLineNum();
       read_params(e, g, agents::kEgoParams);
       e.finish();
     } else if (n == "episode") {
@@ -425,6 +434,7 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
   } catch (const std::invalid_argument& ex) {
     throw std::runtime_error(file + ":" + std::to_string(modia_line) + ": " + ex.what());
   }
+  check_world_sanity(sc, lines);
 }
 
 }  // namespace
