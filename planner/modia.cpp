@@ -20,13 +20,16 @@ const char* reason_name(DecisionReason r) {
   return "?";
 }
 
-Modia::Modia(const Pomdp& model, const QmdpPolicy& policy, ModiaConfig config)
+Modia::Modia(const Pomdp& model, const BeliefPolicy& policy, ModiaConfig config)
     : model_(&model), policy_(&policy), config_(config), updater_(model) {
-  if (model.num_actions() != static_cast<std::size_t>(kNumActions))
-    throw std::invalid_argument("MODIA: the model has " + std::to_string(model.num_actions()) +
-                                " actions, want 3 (stop, edge, go)");
-  if (policy.num_actions() != model.num_actions() || policy.alpha[0].size() != model.num_states())
-    throw std::invalid_argument("MODIA: the policy does not match the model's sizes");
+  if (model.num_actions() == 0) throw std::invalid_argument("MODIA: the model has no actions");
+  bool fits = policy.num_actions() == model.num_actions();
+  if (fits && policy.needs_belief()) try {
+      policy.values(BeliefUpdater::uniform(model.num_states()));  // throws on a state-count mismatch
+    } catch (const std::invalid_argument&) {
+      fits = false;
+    }
+  if (!fits) throw std::invalid_argument("MODIA: the policy does not match the model's sizes");
   if (!(config.drop_after_unseen_s >= 0))
     throw std::invalid_argument("MODIA: drop_after_unseen_s must be >= 0");
   scratch_.resize(model.num_states());
@@ -46,6 +49,13 @@ ModiaDecision Modia::step(double t, Action applied, std::span<const DcInput> obs
   }
 
   ModiaDecision d;
+  if (!policy_->needs_belief()) {  // always-go and the like: no DCs, the policy alone
+    d.planned = static_cast<Action>(policy_->action({}));
+    d.reason = DecisionReason::no_dc;
+    d.action = stop_released ? d.planned : Action::stop;
+    if (!stop_released) d.reason = DecisionReason::stop_sign_rule;
+    return d;
+  }
   // Unseen DCs: drop when too old, else predict only.
   for (auto it = dcs_.begin(); it != dcs_.end();) {
     if (obs.count(it->first)) { ++it; continue; }
@@ -71,7 +81,7 @@ ModiaDecision Modia::step(double t, Action applied, std::span<const DcInput> obs
     it->second.last_seen_t = t;
   }
 
-  // Each DC's QMDP action on its updated belief; the safest one wins.
+  // Each DC's action on its updated belief; the safest one wins.
   int safest = -1;
   for (const auto& [id, dc] : dcs_) {
     DcStep st;
@@ -82,9 +92,7 @@ ModiaDecision Modia::step(double t, Action applied, std::span<const DcInput> obs
     st.observation = st.observed ? o->second : -1;
     st.fallback = fell_back.count(id) > 0;
     st.values = policy_->values(dc.belief);
-    int best = 0;
-    for (std::size_t k = 1; k < st.values.size(); ++k)
-      if (st.values[k] > st.values[static_cast<std::size_t>(best)]) best = static_cast<int>(k);
+    const int best = argmax_lowest(st.values);
     st.wanted = static_cast<Action>(best);
     if (safest < 0 || best < safest) {  // strict: the lowest rival id keeps a tie
       safest = best;

@@ -1,13 +1,16 @@
 // MODIA (SPEC §2): one decision component (DC) per perceived rival, each a
 // belief over the stop-uncontrolled POMDP; the ego executes the safest
 // (lowest-index) action any DC wants, "go" when there is no DC, and only
-// "stop" until the stop-sign rule releases it.
+// "stop" until the stop-sign rule releases it. Each DC's wish comes from a
+// BeliefPolicy (QMDP, point-based, ...: planner/solver_registry.h); a policy
+// that needs no belief (always-go) gets no DCs and decides alone.
 #pragma once
 #include <map>
 #include <span>
 #include <vector>
 
 #include "planner/belief.h"
+#include "planner/belief_policy.h"
 #include "planner/pomdp.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
@@ -35,7 +38,7 @@ struct DcStep {
   bool observed = false;      // false: prediction-only update (rival briefly unseen)
   int observation = -1;
   bool fallback = false;      // zero normalizer: the prediction was used
-  std::vector<double> values; // b·alpha_a per action, on the updated belief
+  std::vector<double> values; // the policy's value per action, on the updated belief
   Action wanted = Action::go;
 };
 
@@ -53,16 +56,18 @@ struct ModiaDecision {
 
 class Modia {
  public:
-  // Keeps references: model and policy must outlive the agent.
-  Modia(const Pomdp& model, const QmdpPolicy& policy, ModiaConfig config = {});
+  // Keeps references: model and policy must outlive the agent. Actions are
+  // indices in safety order (lowest = safest); the policy must have the
+  // model's actions and (when it needs beliefs) states.
+  Modia(const Pomdp& model, const BeliefPolicy& policy, ModiaConfig config = {});
 
   // One planner step at time t (s). `applied` is the action the ego actually
   // executed since the previous step (used to update existing DCs; a new DC
   // starts uniform and is updated with its first observation). `observed`
   // holds this step's observation of every perceived rival; a known rival
   // missing from it gets a prediction-only update until it has been unseen
-  // for drop_after_unseen_s, then its DC is dropped. The QMDP action of each
-  // DC is taken on its *updated* belief.
+  // for drop_after_unseen_s, then its DC is dropped. The policy's action of
+  // each DC is taken on its *updated* belief.
   ModiaDecision step(double t, Action applied, std::span<const DcInput> observed,
                      bool stop_released);
 
@@ -75,7 +80,7 @@ class Modia {
 
  private:
   const Pomdp* model_;
-  const QmdpPolicy* policy_;
+  const BeliefPolicy* policy_;
   ModiaConfig config_;
   BeliefUpdater updater_;
   std::map<int, Component> dcs_;

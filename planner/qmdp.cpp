@@ -12,32 +12,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <stdexcept>
 
 namespace efsim::planner {
-
-std::vector<double> QmdpPolicy::values(std::span<const double> belief) const {
-  std::vector<double> v(alpha.size(), 0.0);
-  for (std::size_t a = 0; a < alpha.size(); ++a) {
-    if (alpha[a].size() != belief.size())
-      throw std::invalid_argument("belief has " + std::to_string(belief.size()) +
-                                  " entries, policy has " + std::to_string(alpha[a].size()) +
-                                  " states");
-    double sum = 0;
-    for (std::size_t s = 0; s < belief.size(); ++s) sum += belief[s] * alpha[a][s];
-    v[a] = sum;
-  }
-  return v;
-}
-
-int QmdpPolicy::action(std::span<const double> belief) const {
-  if (alpha.empty()) throw std::invalid_argument("QMDP policy has no alpha vectors");
-  const std::vector<double> v = values(belief);
-  int best = 0;
-  for (std::size_t a = 1; a < v.size(); ++a)
-    if (v[a] > v[static_cast<std::size_t>(best)]) best = static_cast<int>(a);  // ties: lowest
-  return best;
-}
 
 namespace {
 
@@ -145,6 +123,24 @@ QmdpPolicy solve_qmdp(const Pomdp& pomdp, double tolerance, int max_iterations) 
   out.alpha.assign(f.A, std::vector<double>(f.S));
   for (std::size_t s = 0; s < f.S; ++s)
     for (std::size_t a = 0; a < f.A; ++a) out.alpha[a][s] = Q[s * f.A + a];
+  return out;
+}
+
+}  // namespace efsim::planner
+
+// The registry's "qmdp" (planner/solver_registry.h).
+#include "planner/solver_registry.h"
+
+namespace efsim::planner {
+
+SolvedPolicy solve_qmdp_entry(const Pomdp& pomdp, const SolverOptions& o) {
+  QmdpPolicy p = solve_qmdp(pomdp, o.qmdp_tolerance, o.qmdp_max_iterations);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "QMDP: %d iterations, residual %.3g", p.iterations, p.residual);
+  SolvedPolicy out;
+  out.converged = p.residual < o.qmdp_tolerance;
+  out.summary = buf;
+  out.policy = std::move(static_cast<AlphaPolicy&>(p));
   return out;
 }
 

@@ -5,18 +5,16 @@
 #include <span>
 #include <vector>
 
+#include "planner/alpha_policy.h"
 #include "planner/pomdp.h"
 
 namespace efsim::planner {
 
-struct QmdpPolicy {
-  std::vector<std::vector<double>> alpha;  // alpha[a][s]
+// alpha[a][s] = Q(s,a), one vector per action (vector_action empty);
+// values(b)[a] = b·alpha_a (planner/alpha_policy.h).
+struct QmdpPolicy : AlphaPolicy {
   int iterations = 0;
-  double residual = 0;                     // max-norm Bellman residual at the end
-
-  std::size_t num_actions() const { return alpha.size(); }
-  std::vector<double> values(std::span<const double> belief) const;  // b·alpha_a per a
-  int action(std::span<const double> belief) const;
+  double residual = 0;  // max-norm Bellman residual at the end
 };
 
 QmdpPolicy solve_qmdp(const Pomdp& pomdp, double tolerance = 1e-4, int max_iterations = 100000);

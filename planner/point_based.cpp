@@ -1,0 +1,291 @@
+// Perseus (see point_based.h). The backup of belief b against the vector
+// set V, per action a:
+//   pred(s')   = Σ_s T(s'|s,a) b(s)
+//   i*(o)      = argmax_i Σ_s' pred(s') Z(o|s',a) α_i(s')
+//   g(s')      = Σ_o Z(o|s',a) α_{i*(o)}(s')
+//   α_a(s)     = R(s,a) + γ Σ_s' T(s'|s,a) g(s')
+// and the new vector is the α_a with the largest b·α_a. V is kept
+// transposed during a stage ([s'][i]) so the argmax over i is one
+// contiguous loop per (s', o) entry.
+#include "planner/point_based.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "planner/belief.h"
+
+namespace efsim::planner {
+
+namespace {
+
+// Hand-written so every libstdc++ gives the same numbers.
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+std::size_t uniform_index(std::mt19937_64& rng, std::size_t n) {
+  const auto k = static_cast<std::size_t>(uniform01(rng) * static_cast<double>(n));
+  return k < n ? k : n - 1;
+}
+template <class Entries>
+std::size_t sample_entry(const Entries& row, std::mt19937_64& rng) {
+  const double u = uniform01(rng);
+  double acc = 0;
+  for (const auto& e : row) {
+    acc += e.p;
+    if (u < acc) return static_cast<std::size_t>(e.col);
+  }
+  return static_cast<std::size_t>(row.back().col);  // rounding: the last entry
+}
+std::size_t sample_dense(const std::vector<double>& p, std::mt19937_64& rng) {
+  const double u = uniform01(rng);
+  double acc = 0;
+  std::size_t last = 0;
+  for (std::size_t s = 0; s < p.size(); ++s) {
+    if (p[s] <= 0) continue;
+    last = s;
+    acc += p[s];
+    if (u < acc) return s;
+  }
+  return last;
+}
+double dot(const std::vector<double>& b, const std::vector<double>& a) {
+  double sum = 0;
+  for (std::size_t s = 0; s < b.size(); ++s) sum += b[s] * a[s];
+  return sum;
+}
+double l1(const std::vector<double>& x, const std::vector<double>& y) {
+  double d = 0;
+  for (std::size_t s = 0; s < x.size(); ++s) d += std::abs(x[s] - y[s]);
+  return d;
+}
+
+void check_options(const PointBasedOptions& o, const Pomdp& m) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("point-based solver: " + what); };
+  if (o.belief_points < 1 || o.belief_points > 1000000) bad("belief_points must be in [1, 1000000]");
+  if (o.collect_horizon < 1 || o.collect_horizon > 1000000) bad("collect_horizon must be in [1, 1000000]");
+  if (!(o.min_distance >= 0 && o.min_distance <= 2)) bad("min_distance must be in [0, 2]");
+  if (o.max_iterations < 1 || o.max_iterations > 10000000) bad("max_iterations must be in [1, 10000000]");
+  if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) bad("tolerance must be > 0");
+  if (!(m.discount < 1)) bad("needs a discount < 1 (the model's is " + std::to_string(m.discount) + ")");
+  if (m.num_states() == 0 || m.num_actions() == 0 || m.num_observations() == 0) bad("empty model");
+}
+
+std::vector<double> start_belief(const Pomdp& m) {
+  return m.start.empty() ? BeliefUpdater::uniform(m.num_states()) : m.start;
+}
+
+std::vector<std::vector<double>> collect_beliefs(const Pomdp& m, const PointBasedOptions& o,
+                                                 std::mt19937_64& rng) {
+  const BeliefUpdater updater(m);
+  const std::vector<double> b0 = start_belief(m);
+  std::vector<std::vector<double>> set{b0};
+  std::vector<double> b = b0, next(m.num_states());
+  std::size_t s = sample_dense(b0, rng);
+  // Enough tries for models that reach few distinct beliefs (Tiger) to end.
+  const long long max_steps = 50LL * o.belief_points * o.collect_horizon;
+  int t = 0;
+  for (long long step = 0; step < max_steps && set.size() < static_cast<std::size_t>(o.belief_points); ++step) {
+    if (t == o.collect_horizon) {
+      b = b0;
+      s = sample_dense(b0, rng);
+      t = 0;
+    }
+    const std::size_t a = uniform_index(rng, m.num_actions());
+    const std::size_t s2 = sample_entry(m.T[a].row(s), rng);
+    const std::size_t obs = sample_entry(m.Z[a].row(s2), rng);
+    updater.update(b, static_cast<int>(a), static_cast<int>(obs), next);
+    b.swap(next);
+    s = s2;
+    ++t;
+    bool fresh = true;
+    for (const auto& x : set)
+      if (l1(x, b) <= o.min_distance) {
+        fresh = false;
+        break;
+      }
+    if (fresh) set.push_back(b);
+  }
+  return set;
+}
+
+// The blind policy of each action: α_a = R(·,a) + γ T_a α_a.
+std::vector<std::vector<double>> blind_vectors(const Pomdp& m, double tolerance) {
+  const std::size_t S = m.num_states(), A = m.num_actions();
+  std::vector<std::vector<double>> out(A);
+  for (std::size_t a = 0; a < A; ++a) {
+    std::vector<double> v(S, 0.0), nv(S);
+    for (int it = 0; it < 100000; ++it) {
+      double change = 0;
+      for (std::size_t s = 0; s < S; ++s) {
+        double acc = 0;
+        for (const auto& e : m.T[a].row(s)) acc += e.p * v[static_cast<std::size_t>(e.col)];
+        nv[s] = m.reward(s, a) + m.discount * acc;
+        change = std::max(change, std::abs(nv[s] - v[s]));
+      }
+      v.swap(nv);
+      if (change * m.discount < tolerance * (1 - m.discount)) break;  // within tolerance of the fixed point
+    }
+    out[a] = std::move(v);
+  }
+  return out;
+}
+
+class Backup {
+ public:
+  explicit Backup(const Pomdp& m) : m_(m), S_(m.num_states()), O_(m.num_observations()) {}
+
+  // Installs the vector set of this stage.
+  void set_vectors(const std::vector<std::vector<double>>& V) {
+    n_ = V.size();
+    at_.assign(S_ * n_, 0.0);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t s = 0; s < S_; ++s) at_[s * n_ + i] = V[i][s];
+    V_ = &V;
+  }
+
+  // The best backed-up vector at b and its action.
+  std::pair<std::vector<double>, int> operator()(const std::vector<double>& b) {
+    const std::vector<std::vector<double>>& V = *V_;
+    std::vector<double> best_alpha;
+    int best_a = -1;
+    double best_v = -std::numeric_limits<double>::infinity();
+    pred_.resize(S_);
+    acc_.resize(O_ * n_);
+    choice_.resize(O_);
+    g_.resize(S_);
+    for (std::size_t a = 0; a < m_.num_actions(); ++a) {
+      std::fill(pred_.begin(), pred_.end(), 0.0);
+      for (std::size_t s = 0; s < S_; ++s) {
+        if (b[s] == 0) continue;
+        for (const auto& e : m_.T[a].row(s)) pred_[static_cast<std::size_t>(e.col)] += e.p * b[s];
+      }
+      std::fill(acc_.begin(), acc_.end(), 0.0);
+      for (std::size_t s2 = 0; s2 < S_; ++s2) {
+        if (pred_[s2] == 0) continue;
+        const double* col = at_.data() + s2 * n_;
+        for (const auto& z : m_.Z[a].row(s2)) {
+          const double w = pred_[s2] * z.p;
+          double* row = acc_.data() + static_cast<std::size_t>(z.col) * n_;
+          for (std::size_t i = 0; i < n_; ++i) row[i] += w * col[i];
+        }
+      }
+      for (std::size_t o = 0; o < O_; ++o) {
+        const double* row = acc_.data() + o * n_;
+        std::size_t bi = 0;
+        for (std::size_t i = 1; i < n_; ++i)
+          if (row[i] > row[bi]) bi = i;
+        choice_[o] = bi;
+      }
+      for (std::size_t s2 = 0; s2 < S_; ++s2) {
+        double acc = 0;
+        for (const auto& z : m_.Z[a].row(s2)) acc += z.p * V[choice_[static_cast<std::size_t>(z.col)]][s2];
+        g_[s2] = acc;
+      }
+      std::vector<double> alpha(S_);
+      for (std::size_t s = 0; s < S_; ++s) {
+        double acc = 0;
+        for (const auto& e : m_.T[a].row(s)) acc += e.p * g_[static_cast<std::size_t>(e.col)];
+        alpha[s] = m_.reward(s, a) + m_.discount * acc;
+      }
+      const double v = dot(b, alpha);
+      if (v > best_v) {
+        best_v = v;
+        best_a = static_cast<int>(a);
+        best_alpha = std::move(alpha);
+      }
+    }
+    return {std::move(best_alpha), best_a};
+  }
+
+ private:
+  const Pomdp& m_;
+  std::size_t S_, O_, n_ = 0;
+  const std::vector<std::vector<double>>* V_ = nullptr;
+  std::vector<double> at_, pred_, acc_, g_;
+  std::vector<std::size_t> choice_;
+};
+
+}  // namespace
+
+PointBasedPolicy solve_point_based(const Pomdp& m, const PointBasedOptions& o) {
+  check_options(o, m);
+  if (m.T.size() != m.num_actions() || m.Z.size() != m.num_actions() ||
+      m.R.size() != m.num_states() * m.num_actions())
+    throw std::invalid_argument("point-based solver: POMDP sizes disagree (call validate())");
+  std::mt19937_64 rng(o.seed);
+  const std::vector<std::vector<double>> B = collect_beliefs(m, o, rng);
+  const std::size_t nb = B.size();
+
+  std::vector<std::vector<double>> V = blind_vectors(m, o.tolerance);
+  std::vector<int> act(m.num_actions());
+  for (std::size_t a = 0; a < act.size(); ++a) act[a] = static_cast<int>(a);
+
+  PointBasedPolicy out;
+  out.belief_points = nb;
+  Backup backup(m);
+  std::vector<double> vb(nb), vnb(nb);
+  std::vector<std::size_t> argv(nb);
+  for (int stage = 1; stage <= o.max_iterations; ++stage) {
+    for (std::size_t j = 0; j < nb; ++j) {
+      vb[j] = -std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < V.size(); ++i) {
+        const double v = dot(B[j], V[i]);
+        if (v > vb[j]) vb[j] = v, argv[j] = i;
+      }
+    }
+    backup.set_vectors(V);
+    std::vector<std::vector<double>> NV;
+    std::vector<int> nact;
+    std::fill(vnb.begin(), vnb.end(), -std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> todo(nb);
+    for (std::size_t j = 0; j < nb; ++j) todo[j] = j;
+    while (!todo.empty()) {
+      const std::size_t j = todo[uniform_index(rng, todo.size())];
+      auto [alpha, a] = backup(B[j]);
+      if (dot(B[j], alpha) < vb[j]) {  // no improvement at b_j: keep its old best vector
+        alpha = V[argv[j]];
+        a = act[argv[j]];
+      }
+      for (std::size_t k = 0; k < nb; ++k) vnb[k] = std::max(vnb[k], dot(B[k], alpha));
+      NV.push_back(std::move(alpha));
+      nact.push_back(a);
+      std::erase_if(todo, [&](std::size_t k) { return vnb[k] >= vb[k]; });
+    }
+    double improvement = 0;
+    for (std::size_t j = 0; j < nb; ++j) improvement = std::max(improvement, vnb[j] - vb[j]);
+    V = std::move(NV);
+    act = std::move(nact);
+    out.iterations = stage;
+    out.improvement = improvement;
+    if (improvement <= o.tolerance) break;
+  }
+  out.alpha = std::move(V);
+  out.vector_action = std::move(act);
+  out.action_count = m.num_actions();
+  out.beliefs = B;
+  return out;
+}
+
+}  // namespace efsim::planner
+
+// The registry's "pbvi" (planner/solver_registry.h).
+#include "planner/solver_registry.h"
+
+namespace efsim::planner {
+
+SolvedPolicy solve_point_based_entry(const Pomdp& pomdp, const SolverOptions& o) {
+  PointBasedPolicy p = solve_point_based(pomdp, o.point_based);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "PBVI (Perseus): %zu beliefs, %d stages, %zu vectors, last rise %.3g",
+                p.belief_points, p.iterations, p.alpha.size(), p.improvement);
+  SolvedPolicy out;
+  out.converged = p.improvement <= o.point_based.tolerance;
+  out.summary = buf;
+  out.policy = std::move(static_cast<AlphaPolicy&>(p));
+  return out;
+}
+
+}  // namespace efsim::planner
