@@ -48,7 +48,7 @@ sim::StaticScene static_scene(const Scenario& sc, const std::string& visibility)
 // The loop of one episode; the step itself (observe → decide → advance) is
 // EpisodeStepper's, so a step-wise caller gets the same bytes.
 EpisodeResult run_episode(const Scenario& sc, const EnvSelection& env, std::uint64_t seed,
-                          const planner::Pomdp& model, const planner::QmdpPolicy& policy,
+                          const planner::Pomdp& model, const planner::BeliefPolicy& policy,
                           const EpisodeOptions& options, StepObserver* observer) {
   EpisodeStepper stepper(sc, env, seed, model, policy, options, observer);
   while (!stepper.done()) stepper.advance(stepper.policy_action());

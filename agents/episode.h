@@ -13,6 +13,7 @@
 #include "agents/perception.h"
 #include "agents/scenario.h"
 #include "agents/traffic.h"
+#include "planner/belief_policy.h"
 #include "planner/history.h"
 #include "planner/modia.h"
 #include "planner/pomdp.h"
@@ -63,6 +64,8 @@ struct EpisodeResult {
 };
 
 struct EpisodeOptions {
+  // modia: MODIA over the policy passed to run_episode; always-go: that
+  // policy is replaced by planner::ConstantPolicy(go) (no DCs).
   EgoPolicy policy = EgoPolicy::modia;
   bool record_rays = false;  // fill StepView::snapshot.rays (costs a little)
   Exploration exploration;   // training only: ε-random planner actions (agents/exploration.h)
@@ -99,7 +102,7 @@ struct StepObserver {
 sim::StaticScene static_scene(const Scenario& scenario, const std::string& visibility);
 
 EpisodeResult run_episode(const Scenario& scenario, const EnvSelection& env, std::uint64_t seed,
-                          const planner::Pomdp& model, const planner::QmdpPolicy& policy,
+                          const planner::Pomdp& model, const planner::BeliefPolicy& policy,
                           const EpisodeOptions& options = {}, StepObserver* observer = nullptr);
 
 }  // namespace efsim::agents

@@ -15,6 +15,7 @@
 #include "agents/exploration.h"
 #include "agents/random.h"
 #include "agents/traffic.h"
+#include "planner/constant_policy.h"
 #include "sim/world.h"
 
 namespace efsim::agents {
@@ -65,6 +66,14 @@ Leader leader_ahead(const Ego& ego, int ego_id, const Traffic& traffic, const Sc
   return best;
 }
 
+// The ego executes stop / edge / go: the model must have exactly those.
+const planner::Pomdp& check_actions(const planner::Pomdp& model) {
+  if (model.num_actions() != static_cast<std::size_t>(planner::kNumActions))
+    throw std::invalid_argument("MODIA: the model has " + std::to_string(model.num_actions()) +
+                                " actions, want 3 (stop, edge, go)");
+  return model;
+}
+
 planner::ModiaConfig modia_config(const Scenario& sc) {
   planner::ModiaConfig mc;
   mc.drop_after_unseen_s = sc.modia.drop_after_unseen_s;
@@ -87,6 +96,7 @@ struct EpisodeStepper::State {
   int ego_id;
   Traffic traffic;
   std::optional<Perception> perception;  // built once the initial traffic is placed
+  planner::ConstantPolicy always_go;     // the policy when options.policy is always-go
   planner::Modia modia;
 
   EpisodeResult res;
@@ -121,7 +131,7 @@ struct EpisodeStepper::State {
   bool planner_step() const { return k % period == 0; }
 
   State(const Scenario& scenario, const EnvSelection& e, std::uint64_t seed, const planner::Pomdp& model,
-        const planner::QmdpPolicy& policy, const EpisodeOptions& o, StepObserver* obs)
+        const planner::BeliefPolicy& policy, const EpisodeOptions& o, StepObserver* obs)
       : sc(scenario),
         env(e),
         options(o),
@@ -133,7 +143,9 @@ struct EpisodeStepper::State {
             stop_line_s(route, scenario.stop_line_a, scenario.stop_line_b, scenario)),
         ego_id(world.add_vehicle(ego.footprint(), scenario.ego.height_m, sim::BodyRole::ego)),
         traffic(scenario, e.behavior, e.density.vehicles, world),
-        modia(model, policy, modia_config(scenario)),
+        always_go(planner::always_go_policy()),
+        // EgoPolicy is resolved here, once: the loop only ever asks a BeliefPolicy.
+        modia(model, o.policy == EgoPolicy::always_go ? always_go : policy, modia_config(scenario)),
         period(decision_steps(scenario.episode, scenario.modia)),
         explorer(o.exploration, seed, e.name) {
     traffic.set_ego_path(route, sc.ego.length_m, sc.ego.width_m, ego.stop_line_s());
@@ -208,9 +220,9 @@ struct EpisodeStepper::State {
 };
 
 EpisodeStepper::EpisodeStepper(const Scenario& scenario, const EnvSelection& env, std::uint64_t seed,
-                               const planner::Pomdp& model, const planner::QmdpPolicy& policy,
+                               const planner::Pomdp& model, const planner::BeliefPolicy& policy,
                                const EpisodeOptions& options, StepObserver* observer)
-    : s_(std::make_unique<State>(scenario, env, seed, model, policy, options, observer)) {}
+    : s_(std::make_unique<State>(scenario, env, seed, check_actions(model), policy, options, observer)) {}
 EpisodeStepper::~EpisodeStepper() = default;
 EpisodeStepper::EpisodeStepper(EpisodeStepper&&) noexcept = default;
 EpisodeStepper& EpisodeStepper::operator=(EpisodeStepper&&) noexcept = default;
@@ -233,7 +245,7 @@ const Percept& EpisodeStepper::observe() {
   return s.percept;
 }
 
-// The policy slot: MODIA over QMDP, or the always-go baseline.
+// The policy slot: MODIA over the BeliefPolicy (QMDP, point-based, always-go).
 const planner::ModiaDecision& EpisodeStepper::decide() {
   State& s = *s_;
   observe();
@@ -241,16 +253,9 @@ const planner::ModiaDecision& EpisodeStepper::decide() {
   s.decided = true;
   if (!s.planner_step()) return s.decision;  // held since the last planner step
   const bool released = s.released_at_observe;
-  if (s.options.policy == EgoPolicy::modia) {
-    s.inputs.clear();
-    for (const auto& r : s.percept.rivals) s.inputs.push_back({r.id, r.observation});
-    s.decision = s.modia.step(s.k * s.dt, s.prev, s.inputs, released);
-  } else {
-    s.decision = {};
-    s.decision.action = released ? planner::Action::go : planner::Action::stop;
-    s.decision.planned = planner::Action::go;
-    s.decision.reason = released ? planner::DecisionReason::no_dc : planner::DecisionReason::stop_sign_rule;
-  }
+  s.inputs.clear();
+  for (const auto& r : s.percept.rivals) s.inputs.push_back({r.id, r.observation});
+  s.decision = s.modia.step(s.k * s.dt, s.prev, s.inputs, released);
   s.wanted = s.explorer.choose(s.decision.action, released);
   return s.decision;
 }
@@ -313,7 +318,7 @@ planner::Action EpisodeStepper::advance(planner::Action wanted) {
     const auto& dcs = s.modia.components();
     for (const auto& r : percept.rivals) {
       planner::RivalObservation ro{r.id, r.observation, -1};
-      if (s.options.policy == EgoPolicy::modia && s.decided)
+      if (s.decided)  // a belief-free policy (always-go) has no DCs: state stays -1
         if (const auto it = dcs.find(r.id); it != dcs.end()) {
           const auto& b = it->second.belief;
           ro.state = static_cast<int>(std::max_element(b.begin(), b.end()) - b.begin());
@@ -335,7 +340,7 @@ planner::Action EpisodeStepper::advance(planner::Action wanted) {
   row.ego_pos = percept.ego_position;
   row.action = applied;
   row.visibility = percept.visibility;
-  row.num_dcs = s.options.policy == EgoPolicy::modia ? static_cast<int>(s.modia.components().size()) : 0;
+  row.num_dcs = static_cast<int>(s.modia.components().size());
   row.nearest_rival_distance = nearest;
   s.res.trace.push_back(row);
 

@@ -8,8 +8,9 @@
 //                     optional: an external agent skips it and picks an action
 //   advance(action)   act + world: the ego executes the action, traffic moves,
 //                     metrics, history and trace grow, the end test runs.
-// The policy slot is decide(): a policy interface (QMDP today, others later)
-// replaces the MODIA/always-go branch there and nothing else changes.
+// The policy slot is decide(): MODIA asks the planner::BeliefPolicy it was
+// given (QMDP, point-based: planner/solver_registry.h); EpisodeOptions::policy
+// = always-go swaps in planner::ConstantPolicy (go) once, at construction.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -26,7 +27,7 @@ class EpisodeStepper {
   // env.name)). References must outlive the stepper. Throws
   // std::invalid_argument when the ego route misses the stop line.
   EpisodeStepper(const Scenario& scenario, const EnvSelection& env, std::uint64_t seed,
-                 const planner::Pomdp& model, const planner::QmdpPolicy& policy,
+                 const planner::Pomdp& model, const planner::BeliefPolicy& policy,
                  const EpisodeOptions& options = {}, StepObserver* observer = nullptr);
   ~EpisodeStepper();
   EpisodeStepper(EpisodeStepper&&) noexcept;

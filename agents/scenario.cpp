@@ -1,6 +1,8 @@
 // Environment selection over a scenario's presets.
 #include "agents/scenario.h"
 
+#include "planner/solver_registry.h"
+
 #include <cmath>
 
 #include <stdexcept>
@@ -39,6 +41,8 @@ EnvSelection select_environment(const Scenario& scenario, const std::string& nam
   if (!found) throw bad("bad behavior '" + beh + "'");
   return env;
 }
+
+void check_solver_name(const std::string& name) { planner::find_solver(name); }
 
 int decision_steps(const EpisodeSettings& episode, const ModiaSettings& modia) {
   if (modia.decision_period_s == 0) return 1;

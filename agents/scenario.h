@@ -127,7 +127,13 @@ struct ModiaSettings {
   // 0 means "every simulation step" (dt_s; the paper's 20 Hz). The learned
   // model then describes the same step the planner uses (issue 9).
   double decision_period_s = 0;
+  // The offline solver whose policy the DCs ask (planner/solver_registry.h:
+  // qmdp | pbvi); the CLI's --solver replaces it.
+  std::string solver = "qmdp";
 };
+
+// Throws std::invalid_argument "unknown solver 'x' (want qmdp|pbvi)".
+void check_solver_name(const std::string& name);
 
 // Simulation steps per planner step: round(decision_period_s / dt_s), 1 when
 // decision_period_s is 0. Throws std::invalid_argument when the period is not

@@ -225,7 +225,11 @@ PointBasedPolicy solve_point_based(const Pomdp& m, const PointBasedOptions& o) {
 
   PointBasedPolicy out;
   out.belief_points = nb;
+  out.tolerance = 0;
   Backup backup(m);
+  double reward_scale = 0;
+  for (const double r : m.R) reward_scale = std::max(reward_scale, std::abs(r));
+  const double tol = o.tolerance * (reward_scale > 0 ? reward_scale : 1.0);
   std::vector<double> vb(nb), vnb(nb);
   std::vector<std::size_t> argv(nb);
   for (int stage = 1; stage <= o.max_iterations; ++stage) {
@@ -259,13 +263,46 @@ PointBasedPolicy solve_point_based(const Pomdp& m, const PointBasedOptions& o) {
     V = std::move(NV);
     act = std::move(nact);
     out.iterations = stage;
+    if (improvement <= tol) {
+      // A quiet Perseus stage proves little: one early backup can cover every
+      // point without improving any (Tiger: the listen vector at the uniform
+      // belief). So back up every point once; vectors that raise their point
+      // by more than the tolerance join V and the stages go on.
+      backup.set_vectors(V);
+      std::vector<std::vector<double>> add;
+      std::vector<int> add_act;
+      for (std::size_t j = 0; j < nb; ++j) {
+        double now = -std::numeric_limits<double>::infinity();
+        for (const auto& v : V) now = std::max(now, dot(B[j], v));
+        auto [alpha, a] = backup(B[j]);
+        const double rise = dot(B[j], alpha) - now;
+        improvement = std::max(improvement, rise);
+        if (rise > tol) {
+          add.push_back(std::move(alpha));
+          add_act.push_back(a);
+        }
+      }
+      for (std::size_t k = 0; k < add.size(); ++k) {
+        V.push_back(std::move(add[k]));
+        act.push_back(add_act[k]);
+      }
+    }
     out.improvement = improvement;
-    if (improvement <= o.tolerance) break;
+    if (improvement <= tol) break;
   }
+  // Every action keeps at least one vector (its blind policy's, a valid lower
+  // bound), so values() is finite for each action (traces write them).
+  const std::vector<std::vector<double>> blind = blind_vectors(m, o.tolerance);
+  for (std::size_t a = 0; a < m.num_actions(); ++a)
+    if (std::find(act.begin(), act.end(), static_cast<int>(a)) == act.end()) {
+      V.push_back(blind[a]);
+      act.push_back(static_cast<int>(a));
+    }
   out.alpha = std::move(V);
   out.vector_action = std::move(act);
   out.action_count = m.num_actions();
   out.beliefs = B;
+  out.tolerance = tol;
   return out;
 }
 
@@ -282,7 +319,7 @@ SolvedPolicy solve_point_based_entry(const Pomdp& pomdp, const SolverOptions& o)
   std::snprintf(buf, sizeof buf, "PBVI (Perseus): %zu beliefs, %d stages, %zu vectors, last rise %.3g",
                 p.belief_points, p.iterations, p.alpha.size(), p.improvement);
   SolvedPolicy out;
-  out.converged = p.improvement <= o.point_based.tolerance;
+  out.converged = p.improvement <= p.tolerance;
   out.summary = buf;
   out.policy = std::move(static_cast<AlphaPolicy&>(p));
   return out;

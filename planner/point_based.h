@@ -16,7 +16,13 @@
 //     vector per action, solved to tolerance) — a lower bound.
 //  3. Perseus stages: back up randomly chosen points until every point's
 //     value has not decreased; stop after `max_iterations` stages or when no
-//     point's value rose by more than `tolerance` in a stage.
+//     point's value rose by more than tolerance × max|R(s,a)| in a stage
+//     *and* a backup of every point (a full PBVI stage, run whenever a stage
+//     was quiet) raises none by more than that either. Relative, so one
+//     default serves Tiger (|R| ≤ 100), Hallway (1) and the stop-uncontrolled
+//     model (20000).
+// Every action ends with at least one vector (its blind vector when the
+// stages left it none), so each action's value is finite.
 // Deterministic: one std::mt19937_64 seeded with `seed`, nothing global.
 #pragma once
 #include <cstdint>
@@ -28,11 +34,11 @@
 namespace efsim::planner {
 
 struct PointBasedOptions {
-  int belief_points = 300;       // [1, 1e6] size of the belief set
+  int belief_points = 200;       // [1, 1e6] size of the belief set
   int collect_horizon = 20;      // [1, 1e6] steps per simulated collection episode
   double min_distance = 1e-3;    // [0, 2] L1 distance below which a belief counts as already collected
   int max_iterations = 500;      // [1, 1e7] Perseus stages at most
-  double tolerance = 1e-4;       // (0, inf) stop when no point's value rises more than this in a stage
+  double tolerance = 1e-5;       // (0, inf) stop when no point's value rises more than this × max|R| in a stage
   std::uint64_t seed = 1;        // collection and backup order
 };
 
@@ -40,6 +46,7 @@ struct PointBasedPolicy : AlphaPolicy {
   int iterations = 0;            // stages run
   double improvement = 0;        // max rise of a point's value in the last stage
   std::size_t belief_points = 0; // points actually collected (fewer when the model reaches fewer)
+  double tolerance = 0;          // the absolute tolerance used: options.tolerance × max|R|
   std::vector<std::vector<double>> beliefs;  // the belief set (for tests and diagnostics)
 };
 

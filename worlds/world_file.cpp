@@ -403,6 +403,12 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       sc.modia.drop_after_unseen_s = e.nonneg("drop_after_unseen_s", sc.modia.drop_after_unseen_s, 3600);
       sc.modia.stop_hold_s = e.nonneg("stop_hold_s", sc.modia.stop_hold_s, 3600);
       sc.modia.decision_period_s = e.nonneg("decision_period_s", sc.modia.decision_period_s, 60);
+      sc.modia.solver = e.text("solver", sc.modia.solver);
+      try {
+        agents::check_solver_name(sc.modia.solver);
+      } catch (const std::invalid_argument& err) {
+        e.fail(e.tag() + " attribute 'solver': " + err.what());
+      }
       modia_line = c->GetLineNum();
       e.finish();
     }

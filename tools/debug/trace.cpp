@@ -220,6 +220,7 @@ TraceHeader parse_header(const LineContext& c, const nlohmann::ordered_json& j) 
   h.seed = seed.get<std::uint64_t>();
   h.policy = text(c, j, "policy");
   h.model = text(c, j, "model");
+  if (j.contains("solver")) h.solver = text(c, j, "solver");
   h.outcome = text(c, j, "outcome");
   h.total_time = number(c, j, "total_time");
   h.dt = number(c, j, "dt");
@@ -304,6 +305,7 @@ std::string trace_header_line(const TraceHeader& h) {
   out["seed"] = h.seed;
   out["policy"] = h.policy;
   out["model"] = h.model;
+  if (!h.solver.empty() && h.solver != "qmdp") out["solver"] = h.solver;
   out["outcome"] = h.outcome;
   out["total_time"] = h.total_time;
   out["dt"] = h.dt;

@@ -63,6 +63,7 @@ struct TraceGeometry {
 struct TraceHeader {
   int version = kTraceVersion;
   std::string world, env, policy, model;  // model: "" = the prior
+  std::string solver;  // MODIA's solver; "" = qmdp (written only when another one ran)
   std::uint64_t seed = 0;
   std::string outcome;     // goal | collision | deadlock | timeout
   double total_time = 0;   // s

@@ -4,6 +4,7 @@
 #include "agents/perception.h"
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
+#include "planner/solver_registry.h"
 #include "planner/stop_uncontrolled.h"
 #include "worlds/world_file.h"
 
@@ -17,6 +18,7 @@ TraceHeader trace_header(const agents::Scenario& sc, const agents::EnvSelection&
   h.seed = a.seed;
   h.policy = a.policy;
   h.model = a.model;
+  h.solver = a.solver.empty() ? sc.modia.solver : a.solver;
   h.outcome = agents::outcome_name(result.outcome);
   h.total_time = result.metrics.total_time;
   h.dt = sc.episode.dt_s;
@@ -43,7 +45,8 @@ TracedEpisode run_traced(const TraceRunArgs& a) {
   opt.record_rays = true;  // the trace's "sight" flags; recording does not change the run
   // As `efsim run` (tools/efsim/cmd_world.cpp): the prior unless a model file is given.
   const planner::Pomdp pomdp = a.model.empty() ? planner::make_stop_uncontrolled() : planner::load_model_pomdp(a.model);
-  const planner::QmdpPolicy policy = planner::solve_qmdp(pomdp);
+  const planner::AlphaPolicy policy =
+      planner::solve_policy(a.solver.empty() ? scenario.modia.solver : a.solver, pomdp).policy;
   std::vector<std::string> behavior_names;
   for (const auto& b : scenario.behaviors) behavior_names.push_back(b.name);
   TraceRecorder recorder(behavior_names);

@@ -1,5 +1,5 @@
 // One traced episode: load the world, pick the environment, load (or build)
-// the model, solve QMDP and run the episode with a TraceRecorder — the same
+// the model, solve it (--solver) and run the episode with a TraceRecorder — the same
 // library calls as `efsim run`, so a trace shows exactly that run (sight rays
 // are recorded for the trace; that changes no number of the run).
 #pragma once
@@ -18,6 +18,7 @@ struct TraceRunArgs {
   std::uint64_t seed = 0;
   std::string model;            // model file (JSON); empty = the prior model
   std::string policy = "modia"; // modia | always-go
+  std::string solver;           // qmdp | pbvi (planner/solver_registry.h); "" = the world's <modia solver>
 };
 
 struct TracedEpisode {

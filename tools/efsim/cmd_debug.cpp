@@ -14,6 +14,7 @@
 #include "planner/atomic_file.h"
 #include "tools/debug/view_data.h"
 #include "tools/efsim/commands.h"
+#include "tools/efsim/solver_option.h"
 
 namespace efsim::cli {
 namespace {
@@ -87,6 +88,7 @@ void register_debug_commands(CLI::App& app) {
         ->capture_default_str()
         ->check(seed_number());
     c->add_option("--model", args->run.model, "Model file (JSON) for MODIA; default: the prior model");
+    add_solver_option(c, args->run.solver);
     c->add_option("--policy", args->run.policy, "Ego policy: modia | always-go (ignores rivals, obeys the stop sign)")
         ->capture_default_str();
     c->add_option("--out", args->out, "Trace file to write (JSON Lines, one object per planner step)")->required();
@@ -122,10 +124,11 @@ void register_debug_commands(CLI::App& app) {
                     ->capture_default_str();
     auto* seed = c->add_option("--seed", args->run.seed, "Episode seed, for an episode run here")->capture_default_str();
     auto* model = c->add_option("--model", args->run.model, "Model file (JSON) for MODIA; default: the prior model");
+    auto* solver = add_solver_option(c, args->run.solver);
     auto* policy = c->add_option("--policy", args->run.policy, "Ego policy: modia | always-go")->capture_default_str();
     auto* trace = c->add_option("--trace", args->traces,
                                 "Trace file written by 'efsim trace' (give two to compare them, scrubbed together)");
-    for (auto* o : {world, env, seed, model, policy}) {
+    for (auto* o : {world, env, seed, model, policy, solver}) {
       trace->excludes(o);
       o->excludes(trace);
     }

@@ -12,6 +12,7 @@
 #include "planner/atomic_file.h"
 #include "planner/environment.h"
 #include "tools/efsim/commands.h"
+#include "tools/efsim/solver_option.h"
 #include "tools/experiment/config.h"
 #include "tools/experiment/episode_source.h"
 #include "tools/experiment/experiment.h"
@@ -95,7 +96,7 @@ render::EpisodeViewer viewer_of(const std::string& world_file) {
 }
 
 struct Opts {
-  std::string config, out = "results", holdout, kernel;
+  std::string config, out = "results", holdout, kernel, solver;
   int jobs = 0, trials = 0;
   bool per_axis = false, quiet = false, no_report = false;
 };
@@ -130,6 +131,7 @@ void run(const Opts& o) {
     }
   }
   auto scenario = std::make_shared<const agents::Scenario>(std::move(parsed));
+  config.solver = chosen_solver(o.solver, scenario->modia.solver);
 
   RunOptions ro;
   ro.out = o.out;
@@ -167,6 +169,7 @@ void run(const Opts& o) {
   run["kernel"] = config.kernel == KernelChoice::fitted ? "fitted" : "fixed";
   run["jobs"] = o.jobs;
   run["decision_period_s"] = scenario->modia.decision_period_s;
+  if (config.solver != "qmdp") run["solver"] = config.solver;  // qmdp: run.json as before
   run["count"] = planner::count_source_name(config.count);
   run["exploration"] = config.exploration;
   {
@@ -256,6 +259,7 @@ void register_experiment_commands(CLI::App& app) {
                   "the filter with the lengthscale fitted by leave-one-environment-out likelihood")
       ->check(CLI::IsMember({"fixed", "fitted"}));
   cmd->add_flag("--per-axis", o->per_axis, "With --kernel fitted: fit one lengthscale per axis");
+  add_solver_option(cmd, o->solver);
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
   cmd->add_flag("--no-report", o->no_report, "Skip the HTML report (OUT/report.html)");
   cmd->callback([o] { run(*o); });

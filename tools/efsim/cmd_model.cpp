@@ -1,6 +1,7 @@
 // efsim subcommands of the "model" group (see commands.h): export the prior
-// (or a learned/filtered) model as .pomdp, solve any .pomdp with QMDP into a
-// pomdp-solve .alpha file, and summarize a .pomdp.
+// (or a learned/filtered) model as .pomdp, solve any .pomdp (QMDP or
+// point-based) into a pomdp-solve .alpha file, simulate an .alpha policy on a
+// .pomdp, and summarize a .pomdp.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -14,6 +15,8 @@
 #include "planner/model_file.h"
 #include "planner/pomdp_file.h"
 #include "planner/qmdp.h"
+#include "planner/simulate.h"
+#include "planner/solver_registry.h"
 #include "planner/stop_uncontrolled.h"
 #include "tools/efsim/commands.h"
 
@@ -75,32 +78,98 @@ Pomdp read_pomdp(const std::string& path, bool verbose) {
 
 void add_solve(CLI::App& group) {
   struct Opts {
-    std::string pomdp, out;
+    std::string pomdp, out, solver = "qmdp";
     double tolerance = 1e-4;
     bool verbose = false;
+    planner::PointBasedOptions pb;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = group.add_subcommand(
       "solve",
-      "Solve any .pomdp file with QMDP (value iteration on the underlying MDP) and write one\n"
-      "alpha vector per action in pomdp-solve's .alpha format. Prints iterations and the final\n"
-      "Bellman residual to stderr.");
+      "Solve any .pomdp file and write its alpha vectors in pomdp-solve's .alpha format:\n"
+      "--solver qmdp (value iteration on the underlying MDP, one vector per action) or pbvi\n"
+      "(Perseus point-based value iteration over beliefs collected by simulating the model from\n"
+      "its start belief with random actions; many vectors per action). Prints a summary\n"
+      "(iterations, residual or last rise) to stderr.");
   cmd->add_option("--pomdp", o->pomdp, "Input .pomdp file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output .alpha file (written atomically)")->required();
-  cmd->add_option("--tolerance", o->tolerance, "Stop when the max-norm Bellman residual is below this")
+  cmd->add_option("--solver", o->solver, "Solver: " + planner::solver_names())
+      ->capture_default_str()
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> n;
+        for (const auto& s : planner::solvers()) n.push_back(s.name);
+        return n;
+      }()));
+  cmd->add_option("--tolerance", o->tolerance, "qmdp: stop when the max-norm Bellman residual is below this")
       ->capture_default_str()
       ->check(positive_number());
+  cmd->add_option("--relative-tolerance", o->pb.tolerance,
+                  "pbvi: stop when no belief point's value rises by more than this x max|R(s,a)| in a stage "
+                  "(nor in a backup of every point)")
+      ->capture_default_str()
+      ->check(positive_number());
+  cmd->add_option("--belief-points", o->pb.belief_points, "pbvi: size of the belief set")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--collect-horizon", o->pb.collect_horizon,
+                  "pbvi: steps per simulated collection episode before restarting at the start belief")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--iterations", o->pb.max_iterations, "pbvi: Perseus stages at most")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
+  cmd->add_option("--seed", o->pb.seed, "pbvi: seed of the belief collection and backup order")
+      ->capture_default_str()
+      ->check(seed_number());
   cmd->add_flag("--verbose", o->verbose, "Say which sums were within 1e-5 of 1 and renormalized");
   cmd->callback([o] {
     planner::refuse_directory(o->out);  // before any work: nothing is left behind
     const Pomdp m = read_pomdp(o->pomdp, o->verbose);
-    const planner::QmdpPolicy p = planner::solve_qmdp(m, o->tolerance);
-    std::fprintf(stderr, "QMDP: %d iterations, residual %.3g\n", p.iterations, p.residual);
+    planner::SolverOptions so;
+    so.qmdp_tolerance = o->tolerance;
+    so.point_based = o->pb;
+    const planner::SolvedPolicy p = planner::solve_policy(o->solver, m, so);
+    std::fprintf(stderr, "%s\n", p.summary.c_str());
     // Checked before writing: a failed run leaves no output file (SPEC §8).
-    if (!(p.residual < o->tolerance))
-      throw std::runtime_error(o->pomdp + ": QMDP did not converge (residual " +
-                               std::to_string(p.residual) + ")");
-    planner::write_alpha_file(o->out, p);
+    // QMDP's vectors are only right at its fixed point; a point-based set cut
+    // short by --iterations is still a lower bound and a usable policy.
+    if (!p.converged && o->solver == "qmdp")
+      throw std::runtime_error(o->pomdp + ": QMDP did not converge (" + p.summary.substr(6) + ")");
+    if (!p.converged)
+      std::fprintf(stderr, "efsim: %s: %s stopped at --iterations before its tolerance; the vectors are a lower bound\n",
+                   o->pomdp.c_str(), o->solver.c_str());
+    planner::write_alpha_file(o->out, p.policy);
+  });
+}
+
+void add_simulate(CLI::App& group) {
+  struct Opts {
+    std::string pomdp, alpha;
+    int episodes = 1000, horizon = 100;
+    std::uint64_t seed = 1;
+    bool verbose = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = group.add_subcommand(
+      "simulate",
+      "Simulate a policy (.alpha: QMDP, pbvi or any pomdp-solve writer's) on a .pomdp: per\n"
+      "episode a start state from the start belief, then the policy's action on the exact\n"
+      "belief, sampled transitions and observations. Prints the mean discounted return with a\n"
+      "95 % interval (mean +- 1.96 sd / sqrt(episodes)).");
+  cmd->add_option("--pomdp", o->pomdp, "Input .pomdp file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--alpha", o->alpha, "Policy as a .alpha file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--episodes", o->episodes, "Episodes")->capture_default_str()->check(CLI::Range(1, 100000000));
+  cmd->add_option("--horizon", o->horizon, "Steps per episode")->capture_default_str()->check(CLI::Range(1, 100000000));
+  cmd->add_option("--seed", o->seed, "Seed of the simulation")->capture_default_str()->check(seed_number());
+  cmd->add_flag("--verbose", o->verbose, "Say which sums were within 1e-5 of 1 and renormalized");
+  cmd->callback([o] {
+    const Pomdp m = read_pomdp(o->pomdp, o->verbose);
+    const planner::AlphaPolicy p = planner::read_alpha_file(o->alpha, m.num_states(), m.num_actions());
+    const planner::SimulationResult r = planner::simulate_policy(m, p, o->episodes, o->horizon, o->seed);
+    std::printf("episodes: %d\nhorizon: %d\nvectors: %zu\nmean discounted return: %.6f\n"
+                "95%% interval: [%.6f, %.6f] (+- %.6f)\nstddev: %.6f\n",
+                r.episodes, o->horizon, p.num_vectors(), r.mean, r.mean - r.ci95, r.mean + r.ci95, r.ci95,
+                r.stddev);
   });
 }
 
@@ -139,6 +208,7 @@ void register_model_commands(CLI::App& app) {
   group->require_subcommand(1);
   add_export(*group);
   add_solve(*group);
+  add_simulate(*group);
   add_info(*group);
 }
 

@@ -20,6 +20,7 @@
 #include "planner/stop_uncontrolled.h"
 #include "planner/atomic_file.h"
 #include "tools/efsim/commands.h"
+#include "tools/efsim/solver_option.h"
 #include "tools/experiment/files.h"
 #include "tools/experiment/interrupt.h"
 #include "worlds/world_file.h"
@@ -32,25 +33,26 @@ constexpr long kGenerateBatch = 1000;
 
 struct LoadedModel {
   planner::Pomdp pomdp;
-  planner::QmdpPolicy policy;
-  std::string label;  // "prior" or the path
+  planner::AlphaPolicy policy;
+  std::string label;  // "prior" or the path, then " (SOLVER)" unless qmdp
 };
 
-std::shared_ptr<LoadedModel> load_model(const std::string& path) {
+std::shared_ptr<LoadedModel> load_model(const std::string& path, const std::string& solver) {
   auto m = std::make_shared<LoadedModel>();
   m->pomdp = path.empty() ? planner::make_stop_uncontrolled() : planner::load_model_pomdp(path);
-  m->policy = planner::solve_qmdp(m->pomdp);
+  m->policy = planner::solve_policy(solver, m->pomdp).policy;
   m->label = path.empty() ? "prior" : path;
+  if (solver != "qmdp") m->label += " (" + solver + ")";  // qmdp: the labels of before, byte for byte
   return m;
 }
 
 struct RunArgs {
-  std::string world = "worlds/t_intersection.xml", env = "no-low-normal", model, policy = "modia", out;
+  std::string world = "worlds/t_intersection.xml", env = "no-low-normal", model, policy = "modia", out, solver;
   std::uint64_t seed = 0;
 };
 
 struct GenerateArgs {
-  std::string world = "worlds/t_intersection.xml", env = "all", seeds = "0..100", model, policy = "modia", out;
+  std::string world = "worlds/t_intersection.xml", env = "all", seeds = "0..100", model, policy = "modia", out, solver;
   int jobs = 0;
   long batch = kGenerateBatch;
 };
@@ -59,7 +61,7 @@ void run_command(const RunArgs& a) {
   const auto scenario = worlds::load_world(a.world);
   const auto env = agents::select_environment(scenario, a.env);
   const auto policy = agents::parse_ego_policy(a.policy);
-  const auto model = load_model(a.model);
+  const auto model = load_model(a.model, chosen_solver(a.solver, scenario.modia.solver));
   agents::EpisodeOptions opt;
   opt.policy = policy;
   const auto r = agents::run_episode(scenario, env, a.seed, model->pomdp, model->policy, opt);
@@ -99,7 +101,8 @@ void generate_command(const GenerateArgs& a) {
   const auto seeds = agents::parse_seed_range(a.seeds);
   const auto policy = agents::parse_ego_policy(a.policy);
   if (a.jobs < 0) throw std::invalid_argument("jobs: must be >= 0 (0 = all cores), got " + std::to_string(a.jobs));
-  const auto model = load_model(a.model);
+  const std::string solver = chosen_solver(a.solver, scenario.modia.solver);
+  const auto model = load_model(a.model, solver);
   std::vector<agents::EnvSelection> selections;
   for (const auto& e : envs) selections.push_back(agents::select_environment(scenario, e));
 
@@ -120,7 +123,8 @@ void generate_command(const GenerateArgs& a) {
   for (auto s : seeds) seeds_key += std::to_string(s) + ",";
   const std::string run_key = std::string(EFSIM_VERSION) + " " + experiment::build_id() + "\n" + experiment::read_file(a.world) + "\n" +
                               (a.model.empty() ? std::string("prior") : experiment::read_file(a.model)) + "\n" +
-                              a.policy + "\n" + seeds_key + "\nbatch " + std::to_string(a.batch);
+                              a.policy + "\n" + seeds_key + "\nbatch " + std::to_string(a.batch) +
+                              (solver == "qmdp" ? std::string() : "\nsolver " + solver);
   const long total = static_cast<long>(envs.size() * seeds.size());
   const int jobs = a.jobs > 0 ? a.jobs : omp_get_num_procs();
   const bool progress = isatty(STDERR_FILENO);
@@ -231,6 +235,7 @@ void register_world_commands(CLI::App& app) {
     c->add_option("--env", args->env, "Environment VIS-DENSITY-BEHAVIOR, e.g. no-low-normal")->capture_default_str();
     c->add_option("--seed", args->seed, "Episode seed (with --env fixes every random number)")->capture_default_str()->check(seed_number());
     c->add_option("--model", args->model, "Model file (JSON) for MODIA; default: the prior model");
+    add_solver_option(c, args->solver);
     c->add_option("--policy", args->policy, "Ego policy: modia | always-go (ignores rivals, obeys the stop sign)")
         ->capture_default_str();
     c->add_option("--out", args->out, "Output folder (created)")->required();
@@ -244,6 +249,7 @@ void register_world_commands(CLI::App& app) {
     c->add_option("--env", args->env, "Environment name, comma list, or 'all' (the 18)")->capture_default_str();
     c->add_option("--seeds", args->seeds, "Seeds: A..B (inclusive) or A,B,C")->capture_default_str();
     c->add_option("--model", args->model, "Model file (JSON) for MODIA; default: the prior model");
+    add_solver_option(c, args->solver);
     c->add_option("--policy", args->policy, "Ego policy: modia | always-go")->capture_default_str();
     c->add_option("--jobs", args->jobs, "Parallel episodes (0 = all cores); outputs do not depend on it")
         ->capture_default_str();

@@ -32,6 +32,10 @@ struct ExperimentConfig {
   // <training exploration>: ε of the training episodes' seeded exploration
   // (agents/exploration.h); 0 = none (the paper).
   double exploration = 0;
+  // MODIA's solver for every model of the run (planner/solver_registry.h:
+  // qmdp | pbvi); "" = qmdp. `efsim experiment` sets it from --solver or the
+  // world's <modia solver>.
+  std::string solver;
   std::vector<planner::Environment> holdouts;    // default {no-low-normal}
   std::vector<int> efforts{3, 6, 9, 12, 15};
   int trials = 15;

@@ -16,7 +16,7 @@ struct BeliefRecorder : agents::StepObserver {
 
 EpisodeFn simulator_episodes(std::shared_ptr<const agents::Scenario> scenario) {
   return [scenario](const std::string& env, std::uint64_t seed, const planner::Pomdp& model,
-                    const planner::QmdpPolicy& policy, double exploration, bool record_beliefs) {
+                    const planner::BeliefPolicy& policy, double exploration, bool record_beliefs) {
     const auto selection = agents::select_environment(*scenario, env);
     agents::EpisodeOptions options;
     options.exploration.rate = exploration;

@@ -1,5 +1,7 @@
 #include "tools/experiment/experiment.h"
 
+#include "planner/solver_registry.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -73,12 +75,12 @@ void parallel_for(std::size_t n, int jobs, Progress& progress, Fn&& fn) {
 
 struct Solved {
   planner::Pomdp pomdp;
-  planner::QmdpPolicy policy;
+  planner::AlphaPolicy policy;
 };
 
-Solved solve(planner::Pomdp pomdp) {
+Solved solve(planner::Pomdp pomdp, const std::string& solver) {
   Solved s{std::move(pomdp), {}};
-  s.policy = planner::solve_qmdp(s.pomdp);
+  s.policy = planner::solve_policy(solver, s.pomdp).policy;
   return s;
 }
 
@@ -107,7 +109,7 @@ std::vector<TrialMetrics> read_metrics_file(const fs::path& path, const std::vec
 }
 
 // The greedy action at each point-mass belief (one per state).
-std::vector<int> greedy_actions(const planner::QmdpPolicy& policy) {
+std::vector<int> greedy_actions(const planner::BeliefPolicy& policy) {
   std::vector<int> out(planner::kNumStates);
   std::vector<double> b(planner::kNumStates, 0.0);
   for (int s = 0; s < planner::kNumStates; ++s) {
@@ -133,8 +135,11 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
   // The build is part of the key: a rebuilt efsim may simulate differently.
   const std::string version = std::string(EFSIM_VERSION) + " " + options.build_id;
   // The world's bytes plus what the config changes about the episodes.
+  const std::string solver = config.solver.empty() ? "qmdp" : config.solver;
+  // qmdp adds nothing, so the caches of before stay valid.
   const std::string world_key =
-      content_hash(world_text + "\ndecision_period_s=" + format_double(config.decision_period_s));
+      content_hash(world_text + "\ndecision_period_s=" + format_double(config.decision_period_s) +
+                   (solver == "qmdp" ? std::string() : "\nsolver=" + solver));
   const std::string explore_key = "\nexploration=" + format_double(config.exploration);
   const fs::path cache = options.out / "cache";
   for (const char* sub : {"training", "evaluation"}) {
@@ -157,7 +162,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
 
   // --- Stage 1: training episodes on the prior model ------------------------
   const planner::StopUncontrolledParams prior_params;
-  const Solved prior = solve(planner::make_stop_uncontrolled(prior_params));
+  const Solved prior = solve(planner::make_stop_uncontrolled(prior_params), solver);
   std::map<std::string, ModelFile> learned;
   {
     const auto t0 = Clock::now();
@@ -319,18 +324,18 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     // Greedy QMDP action per state (point-mass belief) of every cell's model,
     // for the action agreement of each method with Explicit and the prior.
     std::map<std::pair<std::string, std::string>, std::vector<int>> greedy;  // (holdout, cell) -> actions
-    std::map<std::pair<std::string, std::string>, planner::QmdpPolicy> policies;  // (holdout, cell) -> policy
+    std::map<std::pair<std::string, std::string>, planner::AlphaPolicy> policies;  // (holdout, cell) -> policy
     for (const auto& j : jobs_list) {
       const fs::path p = cache / "evaluation" / j.holdout / (j.key + ".csv");
       std::vector<TrialMetrics> metrics;
       if (fs::exists(p)) {
         metrics = read_metrics_file(p, trial_seeds);
         timing.episodes_cached += metrics.size();
-        const Solved solved = solve(planner::to_pomdp(j.cell.model));
+        const Solved solved = solve(planner::to_pomdp(j.cell.model), solver);
         greedy[{j.holdout, j.key}] = greedy_actions(solved.policy);
         policies[{j.holdout, j.key}] = solved.policy;
       } else {
-        const Solved model = solve(planner::to_pomdp(j.cell.model));
+        const Solved model = solve(planner::to_pomdp(j.cell.model), solver);
         greedy[{j.holdout, j.key}] = greedy_actions(model.policy);
         policies[{j.holdout, j.key}] = model.policy;
         metrics.resize(trial_seeds.size());
@@ -354,8 +359,8 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
       const std::string hname = planner::environment_name(h);
       const std::vector<int>* ex = nullptr;
       const std::vector<int>* pr = nullptr;
-      const planner::QmdpPolicy* ex_policy = nullptr;
-      const planner::QmdpPolicy* pr_policy = nullptr;
+      const planner::AlphaPolicy* ex_policy = nullptr;
+      const planner::AlphaPolicy* pr_policy = nullptr;
       const Job* prior_job = nullptr;
       for (const auto& j : jobs_list) {
         if (j.holdout != hname) continue;
@@ -364,7 +369,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
       }
       std::vector<std::vector<double>> visited;
       if (prior_job) {
-        const Solved pm = solve(planner::to_pomdp(prior_job->cell.model));
+        const Solved pm = solve(planner::to_pomdp(prior_job->cell.model), solver);
         std::vector<std::vector<std::vector<double>>> per(trial_seeds.size());
         Progress quiet(nullptr, false, "beliefs", 0, "episodes");
         parallel_for(trial_seeds.size(), jobs, quiet, [&](std::size_t i) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/belief_policy.h"
 #include "planner/history.h"
 #include "planner/pomdp.h"
 #include "planner/qmdp.h"
@@ -35,12 +36,12 @@ struct EpisodeRun {
 };
 
 // Runs one episode of `env` with `seed`, the ego on MODIA with (model,
-// policy), exploring with probability `exploration` (training; 0 in
+// policy: QMDP, point-based, ... planner/belief_policy.h), exploring with probability `exploration` (training; 0 in
 // evaluation, agents/exploration.h). Must be safe to call from several threads at once, and a pure
 // function of its arguments.
 using EpisodeFn = std::function<EpisodeRun(const std::string& env, std::uint64_t seed,
                                            const planner::Pomdp& model,
-                                           const planner::QmdpPolicy& policy, double exploration,
+                                           const planner::BeliefPolicy& policy, double exploration,
                                            bool record_beliefs)>;
 
 }  // namespace efsim::experiment
