@@ -24,7 +24,7 @@ namespace {
 // Deterministic in (env, seed, model): the model enters through its QMDP
 // values, so different methods give different metrics.
 EpisodeRun fake_episode(const std::string& env, std::uint64_t seed, const planner::Pomdp&,
-                        const planner::QmdpPolicy& policy, double, bool) {
+                        const planner::BeliefPolicy& policy, double, bool) {
   std::mt19937_64 rng(seed * 1000003u + std::hash<std::string>{}(env) % 1000);
   EpisodeRun r;
   r.history.env = env;
@@ -36,7 +36,8 @@ EpisodeRun fake_episode(const std::string& env, std::uint64_t seed, const planne
     if (t % 7 != 3) step.observations.push_back({1, obs(rng)});
     r.history.steps.push_back(step);
   }
-  const double v = policy.alpha[2][5];  // a QMDP value that depends on the model
+  // A QMDP value that depends on the model (the experiment passes AlphaPolicy).
+  const double v = dynamic_cast<const planner::AlphaPolicy&>(policy).alpha[2][5];
   r.metrics.outcome = seed % 5 == 4 ? "collision" : "goal";
   r.metrics.collisions = seed % 5 == 4;
   r.metrics.min_distance = 2.0 + static_cast<double>(seed % 3);
