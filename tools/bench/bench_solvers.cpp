@@ -5,6 +5,7 @@
 // `efsim experiment --solver pbvi` spends per model.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <string>
 
 #include "planner/modia.h"
@@ -30,9 +31,17 @@ void BM_Solve(benchmark::State& state, const char* solver) {
   state.counters["vectors"] = static_cast<double>(vectors);
 }
 
+// Solved once per solver: Google Benchmark calls a benchmark several times.
+const SolvedPolicy& solved(const std::string& solver, const Pomdp& m) {
+  static std::map<std::string, SolvedPolicy> cache;
+  auto it = cache.find(solver);
+  if (it == cache.end()) it = cache.emplace(solver, solve_policy(solver, m)).first;
+  return it->second;
+}
+
 void BM_ModiaStep5Dcs(benchmark::State& state, const char* solver) {
-  const Pomdp m = make_stop_uncontrolled();
-  const SolvedPolicy p = solve_policy(solver, m);
+  static const Pomdp m = make_stop_uncontrolled();
+  const SolvedPolicy& p = solved(solver, m);
   Modia agent(m, p.policy);
   std::vector<DcInput> in;
   for (int r = 0; r < 5; ++r)
