@@ -141,6 +141,9 @@ struct EpisodeSettings {
 // MODIA's settings are the planner's own (planner/modia_config.h).
 using ModiaSettings = planner::ModiaConfig;
 
+// Throws std::invalid_argument "unknown solver 'x' (want qmdp|pbvi)".
+void check_solver_name(const std::string& name);
+
 // Simulation steps per planner step: round(decision_period_s / dt_s), 1 when
 // decision_period_s is 0. Throws std::invalid_argument when the period is not
 // a whole multiple of dt_s (within 1e-9 s).

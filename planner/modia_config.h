@@ -3,6 +3,8 @@
 // kModiaParams (issue 11 item 7: agents::ModiaSettings used to repeat
 // planner::ModiaConfig field by field).
 #pragma once
+#include <string>
+
 #include "planner/param_table.h"
 
 namespace efsim::planner {
@@ -17,6 +19,10 @@ struct ModiaConfig {
   // model then describes the same step the planner uses (issue 9). Used by
   // the episode loop (agents::decision_steps), not by Modia::step.
   double decision_period_s = 0;
+  // The offline solver whose policy the DCs ask (planner/solver_registry.h:
+  // qmdp | pbvi); the CLI's --solver replaces it. Read apart from the table
+  // (a name, not a number).
+  std::string solver = "qmdp";
 };
 
 inline constexpr Param<ModiaConfig> kModiaParams[] = {

@@ -393,6 +393,12 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       e.finish();
     } else if (n == "modia") {
       read_params(e, sc.modia, planner::kModiaParams);
+      sc.modia.solver = e.text("solver", sc.modia.solver);
+      try {
+        agents::check_solver_name(sc.modia.solver);
+      } catch (const std::invalid_argument& err) {
+        e.fail(e.tag() + " attribute 'solver': " + err.what());
+      }
       modia_line = c->GetLineNum();
       e.finish();
     }

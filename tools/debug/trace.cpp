@@ -238,6 +238,7 @@ TraceHeader parse_header(const LineContext& c, const nlohmann::ordered_json& j) 
   h.seed = seed.get<std::uint64_t>();
   h.policy = text(c, j, "policy");
   h.model = text(c, j, "model");
+  if (j.contains("solver")) h.solver = text(c, j, "solver");
   h.outcome = text(c, j, "outcome");
   if (j.contains("collision")) h.collision = text(c, j, "collision");
   h.total_time = number(c, j, "total_time");
@@ -323,6 +324,7 @@ std::string trace_header_line(const TraceHeader& h) {
   out["seed"] = h.seed;
   out["policy"] = h.policy;
   out["model"] = h.model;
+  if (!h.solver.empty() && h.solver != "qmdp") out["solver"] = h.solver;
   out["outcome"] = h.outcome;
   if (!h.collision.empty()) out["collision"] = h.collision;
   out["total_time"] = h.total_time;

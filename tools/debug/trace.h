@@ -64,6 +64,7 @@ struct TraceGeometry {
 struct TraceHeader {
   int version = kTraceVersion;
   std::string world, env, policy, model;  // model: "" = the prior
+  std::string solver;  // MODIA's solver; "" = qmdp (written only when another one ran)
   std::uint64_t seed = 0;
   std::string outcome;     // goal | collision | deadlock | timeout
   std::string collision;   // what was hit, e.g. "ego 1 hit parked_car 0" (optional field; "" unless a collision)

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "planner/pomdp.h"
-#include "planner/qmdp.h"
+#include "planner/alpha_policy.h"
 #include "tools/experiment/trial.h"
 
 namespace efsim::experiment {
@@ -18,7 +18,7 @@ struct EpisodeBatch {
   std::string env;
   std::vector<std::uint64_t> seeds;
   const planner::Pomdp* model = nullptr;
-  const planner::QmdpPolicy* policy = nullptr;
+  const planner::AlphaPolicy* policy = nullptr;  // any solver's vectors (qmdp, pbvi)
   double exploration = 0;
   bool record_beliefs = false;
 };

@@ -54,7 +54,7 @@ struct DecodedBatch {
   std::string env;
   std::vector<std::uint64_t> seeds;
   planner::Pomdp model;
-  planner::QmdpPolicy policy;
+  planner::AlphaPolicy policy;
   double exploration = 0;
   bool record_beliefs = false;
 };
@@ -78,8 +78,9 @@ DecodedBatch decode_batch(const std::string& bytes) {
   p.start = r.f64s();
   b.policy.alpha.resize(r.count(8));
   for (auto& a : b.policy.alpha) a = r.f64s();
-  b.policy.iterations = static_cast<int>(r.i64());
-  b.policy.residual = r.f64();
+  b.policy.vector_action.resize(r.count(8));
+  for (auto& k : b.policy.vector_action) k = static_cast<int>(r.i64());
+  b.policy.action_count = static_cast<std::size_t>(r.u64());
   if (!r.done()) throw std::runtime_error("episode batch message: trailing bytes");
   return b;
 }
@@ -105,8 +106,9 @@ std::string encode_batch(const EpisodeBatch& b) {
   w.f64s(p.start);
   w.u64(b.policy->alpha.size());
   for (const auto& a : b.policy->alpha) w.f64s(a);
-  w.i64(b.policy->iterations);
-  w.f64(b.policy->residual);
+  w.u64(b.policy->vector_action.size());
+  for (int k : b.policy->vector_action) w.i64(k);
+  w.u64(b.policy->action_count);
   return w.take();
 }
 
