@@ -6,6 +6,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -312,93 +313,106 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
       write_file_atomic(options.out / "kernel_fits.csv", fits_csv);
       result.files.push_back(options.out / "kernel_fits.csv");
     }
-    std::size_t to_run = 0;
-    for (const auto& j : jobs_list)
-      if (!fs::exists(cache / "evaluation" / j.holdout / (j.key + ".csv"))) to_run += trial_seeds.size();
-    Progress progress(options.log, options.terminal, "evaluation", to_run, "episodes");
-    // Greedy QMDP action per state (point-mass belief) of every cell's model,
-    // for the action agreement of each method with Explicit and the prior.
-    std::map<std::pair<std::string, std::string>, std::vector<int>> greedy;  // (holdout, cell) -> actions
-    std::map<std::pair<std::string, std::string>, planner::QmdpPolicy> policies;  // (holdout, cell) -> policy
-    for (const auto& j : jobs_list) {
-      const fs::path p = cache / "evaluation" / j.holdout / (j.key + ".csv");
-      std::vector<TrialMetrics> metrics;
-      if (fs::exists(p)) {
-        metrics = read_metrics_file(p, trial_seeds);
-        timing.episodes_cached += metrics.size();
-        const Solved solved = solve(planner::to_pomdp(j.cell.model));
-        greedy[{j.holdout, j.key}] = greedy_actions(solved.policy);
-        policies[{j.holdout, j.key}] = solved.policy;
-      } else {
-        const Solved model = solve(planner::to_pomdp(j.cell.model));
-        greedy[{j.holdout, j.key}] = greedy_actions(model.policy);
-        policies[{j.holdout, j.key}] = model.policy;
-        metrics.resize(trial_seeds.size());
-        parallel_for(trial_seeds.size(), jobs, progress, [&](std::size_t i) {
-          metrics[i] = episode(j.holdout, trial_seeds[i], model.pomdp, model.policy, 0.0, false).metrics;
-        });
-        write_file_atomic(p, metrics_file_text(trial_seeds, metrics));
-        timing.episodes_run += metrics.size();
-      }
-      for (std::size_t i = 0; i < metrics.size(); ++i)
-        result.trials.push_back({j.holdout, j.cell.method, j.cell.effort, trial_seeds[i], metrics[i], 0, 0, 0});
+    // Every cell's model is solved once (in parallel); every (cell, seed)
+    // episode not cached runs in one parallel loop, so 2 threads never idle at
+    // the end of a 15- or 30-seed cell, and the prior's evaluation episodes
+    // record the DC beliefs the agreement needs (no second run of them unless
+    // the prior's cell came from the cache). A cell's cache file is written
+    // when its last episode ends, so an interrupt keeps every finished cell.
+    const std::size_t n_jobs = jobs_list.size(), n_seeds = trial_seeds.size();
+    std::vector<std::optional<Solved>> solved(n_jobs);
+    {
+      Progress quiet(nullptr, false, "solve", 0, "models");
+      parallel_for(n_jobs, jobs, quiet, [&](std::size_t j) { solved[j].emplace(solve(planner::to_pomdp(jobs_list[j].cell.model))); });
     }
-    progress.finish();
-    // agreement.csv: the share of the 192 states (point-mass beliefs) on which
-    // a cell's greedy QMDP action equals Explicit training's and the prior's.
-    // The *_visited columns: the same on every DC belief visited in the
-    // prior's evaluation episodes of that holdout (rerun to record them).
+    const auto cache_file = [&](const Job& j) { return cache / "evaluation" / j.holdout / (j.key + ".csv"); };
+    std::vector<std::vector<TrialMetrics>> metrics(n_jobs);
+    std::vector<char> cached(n_jobs, 0);
+    std::vector<std::pair<std::size_t, std::size_t>> tasks;  // (job, seed index)
+    for (std::size_t j = 0; j < n_jobs; ++j) {
+      if (fs::exists(cache_file(jobs_list[j]))) {
+        metrics[j] = read_metrics_file(cache_file(jobs_list[j]), trial_seeds);
+        timing.episodes_cached += metrics[j].size();
+        cached[j] = 1;
+        continue;
+      }
+      metrics[j].resize(n_seeds);
+      for (std::size_t i = 0; i < n_seeds; ++i) tasks.emplace_back(j, i);
+    }
+    // Beliefs visited in the prior's episodes: [job][seed] -> every DC belief after each planner step.
+    std::vector<std::vector<std::vector<std::vector<double>>>> beliefs(n_jobs);
+    for (std::size_t j = 0; j < n_jobs; ++j)
+      if (jobs_list[j].cell.method == kPrior) {
+        beliefs[j].resize(n_seeds);
+        if (cached[j])
+          for (std::size_t i = 0; i < n_seeds; ++i) tasks.emplace_back(j, i);  // rerun to record the beliefs
+      }
+    {
+      Progress progress(options.log, options.terminal, "evaluation", tasks.size(), "episodes");
+      std::vector<std::size_t> remaining(n_jobs, 0);
+      for (const auto& [j, i] : tasks) remaining[j] += cached[j] ? 0 : 1;
+      parallel_for(tasks.size(), jobs, progress, [&](std::size_t t) {
+        const auto [j, i] = tasks[t];
+        const Solved& m = *solved[j];
+        const bool record = jobs_list[j].cell.method == kPrior;
+        auto run = episode(jobs_list[j].holdout, trial_seeds[i], m.pomdp, m.policy, 0.0, record);
+        if (record) beliefs[j][i] = std::move(run.beliefs);
+        if (cached[j]) return;
+        metrics[j][i] = run.metrics;
+        bool last = false;
+#pragma omp critical(efsim_experiment_cells)
+        last = --remaining[j] == 0;
+        if (last) write_file_atomic(cache_file(jobs_list[j]), metrics_file_text(trial_seeds, metrics[j]));
+      });
+      progress.finish();
+      for (std::size_t j = 0; j < n_jobs; ++j)
+        if (!cached[j]) timing.episodes_run += n_seeds;
+    }
+    for (std::size_t j = 0; j < n_jobs; ++j)
+      for (std::size_t i = 0; i < n_seeds; ++i)
+        result.trials.push_back({jobs_list[j].holdout, jobs_list[j].cell.method, jobs_list[j].cell.effort,
+                                 trial_seeds[i], metrics[j][i], 0, 0, 0});
+    // Agreement: the share of the 192 states (point-mass beliefs) and of the
+    // beliefs visited in the prior's episodes on which a cell's greedy QMDP
+    // action equals Explicit training's and the prior's.
     std::string agree =
         "holdout,method,effort,agree_explicit,agree_prior,beliefs_visited,agree_explicit_visited,agree_prior_visited\n";
     for (const auto& h : config.holdouts) {
       const std::string hname = planner::environment_name(h);
-      const std::vector<int>* ex = nullptr;
-      const std::vector<int>* pr = nullptr;
-      const planner::QmdpPolicy* ex_policy = nullptr;
-      const planner::QmdpPolicy* pr_policy = nullptr;
-      const Job* prior_job = nullptr;
-      for (const auto& j : jobs_list) {
-        if (j.holdout != hname) continue;
-        if (j.cell.method == kExplicitTraining) ex = &greedy.at({j.holdout, j.key}), ex_policy = &policies.at({j.holdout, j.key});
-        if (j.cell.method == kPrior) pr = &greedy.at({j.holdout, j.key}), pr_policy = &policies.at({j.holdout, j.key}), prior_job = &j;
+      std::optional<std::size_t> ex, pr;
+      for (std::size_t j = 0; j < n_jobs; ++j) {
+        if (jobs_list[j].holdout != hname) continue;
+        if (jobs_list[j].cell.method == kExplicitTraining) ex = j;
+        if (jobs_list[j].cell.method == kPrior) pr = j;
       }
-      std::vector<std::vector<double>> visited;
-      if (prior_job) {
-        const Solved pm = solve(planner::to_pomdp(prior_job->cell.model));
-        std::vector<std::vector<std::vector<double>>> per(trial_seeds.size());
-        Progress quiet(nullptr, false, "beliefs", 0, "episodes");
-        parallel_for(trial_seeds.size(), jobs, quiet, [&](std::size_t i) {
-          per[i] = episode(hname, trial_seeds[i], pm.pomdp, pm.policy, 0.0, true).beliefs;
-        });
-        for (auto& v : per)
-          for (auto& b : v) visited.push_back(std::move(b));
-      }
-      std::vector<int> ex_visited, pr_visited;
-      for (const auto& b : visited) {
-        ex_visited.push_back(ex_policy ? ex_policy->action(b) : -1);
-        pr_visited.push_back(pr_policy ? pr_policy->action(b) : -1);
-      }
-      for (const auto& j : jobs_list) {
-        if (j.holdout != hname || !ex || !pr) continue;
-        const auto& g = greedy.at({j.holdout, j.key});
-        int ae = 0, ap = 0;
-        for (std::size_t s2 = 0; s2 < g.size(); ++s2) {
-          ae += g[s2] == (*ex)[s2];
-          ap += g[s2] == (*pr)[s2];
+      if (!ex || !pr) continue;
+      std::vector<const std::vector<double>*> visited;
+      for (const auto& per_seed : beliefs[*pr])
+        for (const auto& b : per_seed) visited.push_back(&b);
+      const auto greedy_of = [&](std::size_t j) {
+        std::vector<int> g = greedy_actions(solved[j]->policy);
+        for (const auto* b : visited) g.push_back(solved[j]->policy.action(*b));
+        return g;  // 192 states, then the visited beliefs
+      };
+      const std::vector<int> gex = greedy_of(*ex), gpr = greedy_of(*pr);
+      const std::size_t S = planner::kNumStates;
+      for (std::size_t j = 0; j < n_jobs; ++j) {
+        if (jobs_list[j].holdout != hname) continue;
+        const std::vector<int> g = greedy_of(j);
+        AgreementRow row{hname, jobs_list[j].cell.method, jobs_list[j].cell.effort, S, 0, 0, visited.size(), 0, 0};
+        for (std::size_t k = 0; k < g.size(); ++k) {
+          const std::size_t e = g[k] == gex[k], p = g[k] == gpr[k];
+          (k < S ? row.states_agree_explicit : row.visited_agree_explicit) += e;
+          (k < S ? row.states_agree_prior : row.visited_agree_prior) += p;
         }
-        const auto& pol = policies.at({j.holdout, j.key});
-        std::size_t ve = 0, vp = 0;
-        for (std::size_t i = 0; i < visited.size(); ++i) {
-          const int a = pol.action(visited[i]);
-          ve += a == ex_visited[i];
-          vp += a == pr_visited[i];
-        }
-        const double nv = static_cast<double>(visited.size());
+        const double nv = static_cast<double>(row.visited);
         // No visited belief (no DC ever): the shares are undefined, left empty.
-        agree += hname + "," + j.cell.method + "," + std::to_string(j.cell.effort) + "," +
-                 format_double(ae / static_cast<double>(g.size())) + "," + format_double(ap / static_cast<double>(g.size())) +
-                 "," + std::to_string(visited.size()) + "," + (visited.empty() ? "" : format_double(ve / nv)) + "," +
-                 (visited.empty() ? "" : format_double(vp / nv)) + "\n";
+        agree += hname + "," + row.method + "," + std::to_string(row.effort) + "," +
+                 format_double(row.states_agree_explicit / static_cast<double>(S)) + "," +
+                 format_double(row.states_agree_prior / static_cast<double>(S)) + "," + std::to_string(row.visited) +
+                 "," + (row.visited ? format_double(row.visited_agree_explicit / nv) : "") + "," +
+                 (row.visited ? format_double(row.visited_agree_prior / nv) : "") + "\n";
+        result.agreement.push_back(std::move(row));
       }
     }
     write_file_atomic(options.out / "agreement.csv", agree);
@@ -411,7 +425,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
   {
     const auto t0 = Clock::now();
     normalize_trials(result.trials);
-    const auto written = write_results(config, result.trials, options.out);
+    const auto written = write_results(config, result.trials, options.out, result.agreement);
     result.files.insert(result.files.end(), written.begin(), written.end());
     result.timings.push_back({"results", seconds_since(t0), 0, 0});
   }

@@ -52,8 +52,20 @@ struct TrainingMix {
   double blocking_yes = 0;
 };
 
+// Action agreement of one (holdout, method, E) cell's greedy QMDP action
+// with Explicit training's and the prior's: on the 192 point-mass beliefs,
+// and on every DC belief visited in the prior's evaluation episodes of the
+// holdout (agreement.csv, and pooled per method and E in summary.json).
+struct AgreementRow {
+  std::string holdout, method;
+  int effort = 0;
+  std::size_t states = 0, states_agree_explicit = 0, states_agree_prior = 0;
+  std::size_t visited = 0, visited_agree_explicit = 0, visited_agree_prior = 0;
+};
+
 struct ExperimentResult {
   std::vector<TrialRow> trials;
+  std::vector<AgreementRow> agreement;
   TrainingMix training_mix;
   std::vector<StageTiming> timings;
   std::vector<std::filesystem::path> files;  // every result file written

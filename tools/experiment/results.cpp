@@ -168,7 +168,7 @@ std::vector<CellSummary> summarize_cells(const std::vector<TrialRow>& trials) {
 }
 
 std::vector<fs::path> write_results(const ExperimentConfig& config, const std::vector<TrialRow>& trials,
-                                    const fs::path& out) {
+                                    const fs::path& out, const std::vector<AgreementRow>& agreement) {
   std::vector<fs::path> files;
   const auto put = [&](const std::string& name, const std::string& text) {
     write_file_atomic(out / name, text);
@@ -385,6 +385,52 @@ std::vector<fs::path> write_results(const ExperimentConfig& config, const std::v
     compare("fitted-vs-fixed-lengthscale", "EF fitted ℓ < EF ℓ = 1 (all E)", "Beyond the paper: the fitted lengthscale beats l = 1",
             kExperienceFilterFitted, kExperienceFilter, 0);
   summary["claims"] = claims;
+  if (!agreement.empty()) {
+    // Issue 9 item 6: does the filter's policy follow Explicit training's (or
+    // stay the prior's)? Shares of matching greedy actions; per (method, E)
+    // pooled over holdouts (matches / beliefs), then per holdout.
+    const auto share = [](std::size_t k, std::size_t n) { return n ? ordered_json(static_cast<double>(k) / n) : ordered_json(); };
+    const auto entry = [&](const AgreementRow& r, bool with_holdout) {
+      ordered_json e;
+      if (with_holdout) e["holdout"] = r.holdout;
+      e["method"] = r.method;
+      e["effort"] = r.effort;
+      e["states"] = r.states;
+      e["agree_explicit_states"] = share(r.states_agree_explicit, r.states);
+      e["agree_prior_states"] = share(r.states_agree_prior, r.states);
+      e["beliefs_visited"] = r.visited;
+      e["agree_explicit_visited"] = share(r.visited_agree_explicit, r.visited);
+      e["agree_prior_visited"] = share(r.visited_agree_prior, r.visited);
+      return e;
+    };
+    std::vector<AgreementRow> pooled;  // first-appearance order of (method, effort)
+    for (const auto& r : agreement) {
+      auto it = std::find_if(pooled.begin(), pooled.end(),
+                             [&](const AgreementRow& p) { return p.method == r.method && p.effort == r.effort; });
+      if (it == pooled.end()) {
+        pooled.push_back(r);
+        pooled.back().holdout = "all";
+        continue;
+      }
+      it->states += r.states;
+      it->states_agree_explicit += r.states_agree_explicit;
+      it->states_agree_prior += r.states_agree_prior;
+      it->visited += r.visited;
+      it->visited_agree_explicit += r.visited_agree_explicit;
+      it->visited_agree_prior += r.visited_agree_prior;
+    }
+    ordered_json ag;
+    ag["note"] =
+        "Share of beliefs on which the cell's greedy QMDP action equals Explicit training's (agree_explicit_*) and "
+        "the prior's (agree_prior_*): on the 192 point-mass beliefs of each holdout (*_states) and on every DC "
+        "belief visited in the prior's evaluation episodes of the holdout (*_visited); per_effort pools every "
+        "holdout (matches over beliefs). null: no belief visited.";
+    ag["per_effort"] = ordered_json::array();
+    for (const auto& r : pooled) ag["per_effort"].push_back(entry(r, false));
+    ag["per_holdout"] = ordered_json::array();
+    for (const auto& r : agreement) ag["per_holdout"].push_back(entry(r, true));
+    summary["agreement"] = ag;
+  }
   put("summary.json", summary.dump(2) + "\n");
 
   // table1.md: our table beside the paper's, then the verdicts.

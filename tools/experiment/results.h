@@ -38,8 +38,10 @@ struct PaperCell {
 const std::vector<PaperCell>& paper_table1();
 
 // Writes the files into `out` atomically and returns their paths.
+// `agreement` (may be empty) goes into summary.json's "agreement".
 std::vector<std::filesystem::path> write_results(const ExperimentConfig& config,
                                                  const std::vector<TrialRow>& trials,
-                                                 const std::filesystem::path& out);
+                                                 const std::filesystem::path& out,
+                                                 const std::vector<AgreementRow>& agreement = {});
 
 }  // namespace efsim::experiment
