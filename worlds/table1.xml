@@ -15,7 +15,14 @@
                              0.83 per step counted vs 0.80 prior; at 0.05 s it is 0.97)
      <training>              environments: "all" or a comma list of VIS-DENSITY-BEHAVIOR
                              seeds: A..B or A,B,C (101 scenarios per environment)
-                             prior_count: Dirichlet prior strength (α = T_prior · prior_count)
+                             prior_count [not the paper: 200; paper 2000]: Dirichlet prior strength
+                             (α = T_prior · prior_count) in planner steps per (s,a) row. The paper's
+                             2000 at its 0.05 s step is 100 s of driving; at 0.5 s the same 100 s
+                             is 200 steps (with 2000, 78 % of the learned T in the rows the planner
+                             meets was the prior: README "One time scale")
+                             prior_step_s: the time step the prior's transition numbers describe;
+                             they are converted to the planner's step (README); 0 = the planner's
+                             step, whatever it is (the paper)
                              count [not the paper: belief; paper observation]: what a history
                              step counts as the rival's state, the raw observation or the DC
                              belief's most likely state (aggressiveness noise is not dynamics)
@@ -35,7 +42,7 @@
      <statistics>            bootstrap of paired differences over the shared seeds -->
 <experiment name="table1">
   <world file="t_intersection.xml" decision_period_s="0.5"/>
-  <training environments="all" seeds="0..100" prior_count="2000" count="belief" exploration="0.1"/>
+  <training environments="all" seeds="0..100" prior_count="200" prior_step_s="0" count="belief" exploration="0.1"/>
   <evaluation holdout="no-low-normal" efforts="3,6,9,12,15" trials="15" first_seed="0"/>
   <experience_filter kernel="gaussian" sigma="1" lengthscale="1" per_axis="false" coverage_aware="true"/>
   <entire_dataset variant="pooled"/>

@@ -32,7 +32,7 @@ TEST_CASE("the shipped table1.xml is the paper's protocol") {
   CHECK(c.training_envs.size() == 18);
   CHECK(c.training_seeds.size() == 101);
   CHECK(c.training_seeds.back() == 100);
-  CHECK(c.prior_count == 2000);
+  CHECK(c.prior_count == 200);  // the paper's 2000 steps of 0.05 s, in 0.5 s steps (issue 9)
   REQUIRE(c.holdouts.size() == 1);
   CHECK(efsim::planner::environment_name(c.holdouts[0]) == "no-low-normal");
   CHECK(c.efforts == std::vector<int>{3, 6, 9, 12, 15});

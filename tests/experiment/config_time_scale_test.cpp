@@ -38,7 +38,10 @@ TEST_CASE("table1.xml: decision period 0.5 s, belief counting, exploration 0.1; 
   CHECK(p.count == efsim::planner::CountSource::observation);
   CHECK(p.exploration == 0);
   CHECK_FALSE(p.coverage_aware);
-  CHECK(p.prior_count == c.prior_count);
+  CHECK(p.prior_count == 2000);
+  CHECK(c.prior_count == 200);  // the same 100 s of driving per row at the 0.5 s step
+  CHECK(p.prior_step_s == 0);
+  CHECK(c.prior_step_s == 0);
   CHECK(p.efforts == c.efforts);
   // Left out: the paper's values (the world's own period).
   const TempDir dir;
@@ -58,4 +61,8 @@ TEST_CASE("bad count, exploration, coverage_aware and decision period values nam
         "c.xml:3: <experience_filter>: attribute 'coverage_aware': want true or false");
   CHECK(load_error("<experiment>\n<world file=\"w.xml\" decision_period_s=\"-1\"/>\n</experiment>") ==
         "c.xml:2: <world>: attribute 'decision_period_s': -1 is out of range [0, 60]");
+  CHECK(load_error("<experiment>\n<world file=\"w.xml\"/>\n<training prior_step_s=\"-0.5\"/>\n</experiment>") ==
+        "c.xml:3: <training>: attribute 'prior_step_s': -0.5 is out of range [0, 60]");
+  CHECK(load_error("<experiment>\n<world file=\"w.xml\"/>\n<training prior_step_s=\"half\"/>\n</experiment>") ==
+        "c.xml:3: <training>: attribute 'prior_step_s': not a number: 'half'");
 }

@@ -130,6 +130,7 @@ void run(const Opts& o) {
     }
   }
   auto scenario = std::make_shared<const agents::Scenario>(std::move(parsed));
+  config.planner_step_s = agents::decision_steps(scenario->episode, scenario->modia) * scenario->episode.dt_s;
 
   RunOptions ro;
   ro.out = o.out;
@@ -169,6 +170,8 @@ void run(const Opts& o) {
   run["decision_period_s"] = scenario->modia.decision_period_s;
   run["count"] = planner::count_source_name(config.count);
   run["exploration"] = config.exploration;
+  run["prior_step_s"] = config.prior_step_s;
+  run["planner_step_s"] = config.planner_step_s;
   {
     // What the learner counted: the action mix and the blocking mix of the training data.
     const auto& m = result.training_mix;

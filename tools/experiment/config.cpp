@@ -223,12 +223,13 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::fil
       c.world_relative = std::filesystem::path(w).is_relative();
       have_world = true;
     } else if (name == "training") {
-      Element el(e, file, {"environments", "seeds", "prior_count", "count", "exploration"});
+      Element el(e, file, {"environments", "seeds", "prior_count", "count", "exploration", "prior_step_s"});
       const std::string count = el.text("count", planner::count_source_name(c.count));
       if (count != "observation" && count != "belief")
         el.fail("attribute 'count': '" + count + "': want observation or belief");
       c.count = planner::parse_count_source(count);
       c.exploration = el.number("exploration", c.exploration, 0, 1);
+      c.prior_step_s = el.number("prior_step_s", c.prior_step_s, 0, 60);
       training_line = e->GetLineNum();
       c.training_envs = el.envs("environments", c.training_envs);
       c.training_seeds = el.seeds("seeds", c.training_seeds);

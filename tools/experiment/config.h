@@ -32,6 +32,14 @@ struct ExperimentConfig {
   // <training exploration>: ε of the training episodes' seeded exploration
   // (agents/exploration.h); 0 = none (the paper).
   double exploration = 0;
+  // <training prior_step_s>: the time step (s) the prior's transition
+  // parameters describe; the prior is converted to the planner's step
+  // (planner::rescale_transitions, factor planner_step_s / prior_step_s).
+  // 0 = they describe the planner's step, whatever it is (the paper).
+  double prior_step_s = 0;
+  // Not read from the file: the planner's step in s (the decision period, or
+  // the world's dt when that is 0), set by the caller from the world.
+  double planner_step_s = 0;
   std::vector<planner::Environment> holdouts;    // default {no-low-normal}
   std::vector<int> efforts{3, 6, 9, 12, 15};
   int trials = 15;

@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <fstream>
@@ -136,7 +138,17 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
   // The world's bytes plus what the config changes about the episodes.
   const std::string world_key =
       content_hash(world_text + "\ndecision_period_s=" + format_double(config.decision_period_s));
-  const std::string explore_key = "\nexploration=" + format_double(config.exploration);
+  // The prior model: the SPEC's numbers, converted to the planner's step when
+  // the config says which step they describe (issue 9, item 1).
+  planner::StopUncontrolledParams prior_params;
+  if (config.prior_step_s > 0) {
+    if (!(config.planner_step_s > 0))
+      throw std::invalid_argument("<training prior_step_s>: the planner's step is unknown (planner_step_s not set)");
+    prior_params = planner::rescale_transitions(prior_params, config.planner_step_s / config.prior_step_s);
+  }
+  // Training episodes run MODIA on the prior, so its parameters are part of their key.
+  const std::string explore_key = "\nexploration=" + format_double(config.exploration) +
+                                  (config.prior_step_s > 0 ? "\nprior=" + nlohmann::json(prior_params).dump() : "");
   const fs::path cache = options.out / "cache";
   for (const char* sub : {"training", "evaluation"}) {
     fs::create_directories(cache / sub);
@@ -157,7 +169,6 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     }
 
   // --- Stage 1: training episodes on the prior model ------------------------
-  const planner::StopUncontrolledParams prior_params;
   const Solved prior = solve(planner::make_stop_uncontrolled(prior_params));
   std::map<std::string, ModelFile> learned;
   {
