@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "planner/stop_uncontrolled.h"
+#include "planner/prior_rescale.h"
 
 using namespace efsim::planner;
 

@@ -19,6 +19,7 @@
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
+#include "planner/prior_rescale.h"
 #include "planner/transition_counts.h"
 #include "tools/experiment/files.h"
 #include "tools/experiment/interrupt.h"
