@@ -70,20 +70,8 @@ struct World::Impl {
   std::unique_ptr<btCollisionWorld> world;
   std::vector<std::unique_ptr<Body>> bodies;  // index = id; null once removed
 
-  // Bullet's default pools (4096 manifolds, 4096 algorithms) are allocated
-  // and zeroed per World, i.e. per episode: measured with perf, that was
-  // about 30 % of an experiment episode at a 0.5 s decision period. A scene
-  // has a few dozen bodies; a pool that runs out falls back to the heap, so
-  // the size changes speed only, never a result.
-  static btDefaultCollisionConstructionInfo small_pools() {
-    btDefaultCollisionConstructionInfo info;
-    info.m_defaultMaxPersistentManifoldPoolSize = 64;
-    info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
-    return info;
-  }
-
   Impl()
-      : config(std::make_unique<btDefaultCollisionConfiguration>(small_pools())),
+      : config(std::make_unique<btDefaultCollisionConfiguration>()),
         dispatcher(std::make_unique<btCollisionDispatcher>(config.get())),
         broadphase(std::make_unique<btDbvtBroadphase>()),
         world(std::make_unique<btCollisionWorld>(dispatcher.get(), broadphase.get(), config.get())) {
