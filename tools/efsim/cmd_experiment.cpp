@@ -148,6 +148,7 @@ void run(const Opts& o) {
     }
     pool->set_handlers(handlers);
   }
+  config.planner_step_s = agents::decision_steps(scenario->episode, scenario->modia) * scenario->episode.dt_s;
 
   RunOptions ro;
   ro.out = o.out;
@@ -202,6 +203,8 @@ void run(const Opts& o) {
   if (config.solver != "qmdp") run["solver"] = config.solver;  // qmdp: run.json as before
   run["count"] = planner::count_source_name(config.count);
   run["exploration"] = config.exploration;
+  run["prior_step_s"] = config.prior_step_s;
+  run["planner_step_s"] = config.planner_step_s;
   {
     // What the learner counted: the action mix and the blocking mix of the training data.
     const auto& m = result.training_mix;
