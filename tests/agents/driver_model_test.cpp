@@ -13,7 +13,7 @@
 
 using namespace efsim;
 
-TEST_CASE("driver models: the registry lists idm first, then krauss; unknown names are refused") {
+TEST_CASE("driver models: the registry lists idm first, then krauss, unknown names are refused") {
   REQUIRE(agents::driver_models().size() >= 2);
   CHECK(std::string(agents::driver_models()[0].name) == "idm");
   CHECK(agents::driver_model_names().rfind("idm, krauss", 0) == 0);

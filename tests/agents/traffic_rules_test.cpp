@@ -70,7 +70,7 @@ LineWatch run_traffic(const agents::Scenario& sc, const std::string& env_name, i
 
 }  // namespace
 
-TEST_CASE("rules: the world file reads rule and stop_s_m per route; priority is the default") {
+TEST_CASE("rules: the world file reads rule and stop_s_m per route, priority is the default") {
   const auto sc = worlds::load_world(kCross);
   REQUIRE(sc.rival_routes.size() == 3);
   CHECK(sc.rival_routes[0].rule == agents::RouteRule::priority);

@@ -43,7 +43,7 @@ TEST_CASE("debug: efsim trace writes the same bytes twice, one line per step") {
   CHECK(early.out.find("decided by: the stop-sign rule") != std::string::npos);
 }
 
-TEST_CASE("debug: efsim explain --rival follows a DC; unknown rival exits 1") {
+TEST_CASE("debug: efsim explain --rival follows a DC, unknown rival exits 1") {
   TempDir d;
   REQUIRE(run_efsim(trace_args(d, "t.jsonl", 0)).status == 0);
   const std::string text = read_text(d / "t.jsonl");

@@ -33,7 +33,7 @@ std::set<std::string> files_under(const fs::path& root) {
 }
 }  // namespace
 
-TEST_CASE("experiment: --jobs 1 and --jobs 2 write the same bytes; summary.json has the agreement") {
+TEST_CASE("experiment: --jobs 1 and --jobs 2 write the same bytes, summary.json has the agreement") {
   TempDir dir;
   write_text(dir / "c.xml", "<experiment>\n<world file=\"" + world() +
                                 "\" decision_period_s=\"0.5\"/>\n<training environments=\"no-low-normal,no-med-aggressive,"

@@ -59,7 +59,16 @@ TEST_CASE("generate batches: SIGINT stops at an episode boundary with exit 130 a
   TempDir dir;
   const std::string cmd = std::string("'") + EFSIM_BINARY + "' generate --world " + q(kWorld) +
                           " --env no-low-normal --seeds 0..999999 --batch 1000 --jobs 2 --out " + q(dir / "g") +
-                          " 2>" + q(dir / "err") + " & pid=$!; sleep 2; kill -INT $pid; wait $pid";
+                          " 2>" + q(dir / "err") + " & pid=$!\n" +
+                          // A background job of a non-interactive sh starts with SIGINT
+                          // ignored until efsim installs its handler, so one early SIGINT
+                          // can be lost on a loaded machine (the run then goes on for a
+                          // million seeds): send it every second until efsim says it
+                          // stopped, and kill it after 120 s so the test fails instead
+                          // of hanging.
+                          "i=0\nwhile [ $i -lt 120 ]; do sleep 1; grep -q 'interrupted after' " + q(dir / "err") +
+                          " && break; kill -INT $pid 2>/dev/null; i=$((i+1)); done\n"
+                          "[ $i -ge 120 ] && kill -KILL $pid\nwait $pid";
   write_text(dir / "run.sh", cmd + "\n");
   const int raw = std::system(("sh " + q(dir / "run.sh")).c_str());
   REQUIRE(WIFEXITED(raw));

@@ -10,7 +10,7 @@ using namespace efsim::test;
 
 static const std::string kW = std::string("--world '") + EFSIM_SOURCE_DIR + "/worlds/t_intersection.xml'";
 
-TEST_CASE("run writes episode.json and trace.csv; the same seed gives the same bytes") {
+TEST_CASE("run writes episode.json and trace.csv, the same seed gives the same bytes") {
   TempDir a, b;
   const auto r1 = run_efsim("run " + kW + " --env no-low-normal --seed 7 --out '" + a.path.string() + "'");
   const auto r2 = run_efsim("run " + kW + " --env no-low-normal --seed 7 --out '" + b.path.string() + "'");

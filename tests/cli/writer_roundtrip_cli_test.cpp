@@ -74,7 +74,7 @@ TEST_CASE("writer round trip: trace.csv at the smallest allowed dt and edge valu
   CHECK_THROWS_WITH_AS(agents::trace_csv(r), "trace.csv: cannot write speed = nan", std::invalid_argument);
 }
 
-TEST_CASE("writer round trip: metrics.csv and episode.json with edge values; nan refused by the writer") {
+TEST_CASE("writer round trip: metrics.csv and episode.json with edge values, nan refused by the writer") {
   auto r = edge_result(0.05);
   const std::string row = agents::metrics_csv_row(r);
   CHECK(row.find("-0.") == std::string::npos);
@@ -125,7 +125,7 @@ TEST_CASE("writer round trip: trial metrics (the experiment's cached stages) wit
                        "s.csv:3: bad collision count '1e300' (want a whole number from 0 to 1e9)", std::runtime_error);
 }
 
-TEST_CASE("writer round trip: trace.jsonl with edge values; non-finite numbers refused by the writer") {
+TEST_CASE("writer round trip: trace.jsonl with edge values, non-finite numbers refused by the writer") {
   debug::TraceStep s;
   s.step = std::numeric_limits<int>::max();
   s.t = 1e300;

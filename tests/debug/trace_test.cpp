@@ -114,7 +114,7 @@ TEST_CASE("debug: a DC that sees a blocking rival in the junction, the ego at th
   CHECK(checked > 0);
 }
 
-TEST_CASE("debug: same seed, same trace bytes; reading it back reproduces them") {
+TEST_CASE("debug: same seed, same trace bytes, reading it back reproduces them") {
   const auto a = run_traced(dense_aggressive(1));
   const auto b = run_traced(dense_aggressive(1));
   CHECK(a.jsonl == b.jsonl);

@@ -27,7 +27,7 @@ std::string load_error(const std::string& xml) {
 }
 }  // namespace
 
-TEST_CASE("table1.xml: decision period 0.5 s, belief counting, exploration 0.1; table1-paper.xml: the paper") {
+TEST_CASE("table1.xml: decision period 0.5 s, belief counting, exploration 0.1, table1-paper.xml: the paper") {
   const auto c = load_experiment_config(std::string(EFSIM_SOURCE_DIR) + "/worlds/table1.xml");
   CHECK(c.decision_period_s == 0.5);
   CHECK(c.count == efsim::planner::CountSource::belief);

@@ -35,7 +35,7 @@ TEST_CASE("core: stop_sign_released needs the full hold") {
   CHECK(std::string(reason_name(DecisionReason::no_dc)) == "no DC -> go");
 }
 
-TEST_CASE("core: MODIA with no DC goes; the stop-sign rule overrides") {
+TEST_CASE("core: MODIA with no DC goes, the stop-sign rule overrides") {
   Toy toy;
   Modia agent(toy.m, toy.p);
   auto d = agent.step(0.0, Action::stop, {}, true);
@@ -48,7 +48,7 @@ TEST_CASE("core: MODIA with no DC goes; the stop-sign rule overrides") {
   CHECK(d.reason == DecisionReason::stop_sign_rule);
 }
 
-TEST_CASE("core: MODIA executes the safest wish; the lowest rival id among equals decides") {
+TEST_CASE("core: MODIA executes the safest wish, the lowest rival id among equals decides") {
   Toy toy;
   Modia agent(toy.m, toy.p);
   // A new DC: uniform -> predict (1/6, 2/6, 3/6) -> times Z(o|s').

@@ -20,7 +20,7 @@ double T(const ModelFile& m, int a, int s, int next) {
 }
 }  // namespace
 
-TEST_CASE("coverage-aware filter: counts mixed per row; no data in a row, no say there") {
+TEST_CASE("coverage-aware filter: counts mixed per row, no data in a row, no say there") {
   // Two sources symmetric about the target no-med-normal (coordinates (0,15,2)):
   // no-low-normal (0,5,2) and no-high-normal (0,40,2) are not equidistant, so
   // use no-med-cautious (0,15,1) and no-med-aggressive (0,15,3): equal weights 1/2.

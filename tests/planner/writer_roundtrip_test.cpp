@@ -79,7 +79,7 @@ TEST_CASE("writer round trip: model files, and a non-finite number is refused by
                        std::invalid_argument);
 }
 
-TEST_CASE("writer round trip: .alpha values are printed round-trippably; a non-finite value is refused") {
+TEST_CASE("writer round trip: .alpha values are printed round-trippably, a non-finite value is refused") {
   QmdpPolicy p;
   p.alpha = {{-0.0, std::numeric_limits<double>::denorm_min(), -1e300, 0.1 + 0.2}, {}};
   const std::string text = alpha_to_text(p);

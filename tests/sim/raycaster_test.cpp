@@ -16,7 +16,7 @@ OrientedBox box(double x, double y, double yaw = 0, double length = 4, double wi
 const RayMethod kMethods[] = {RayMethod::broadphase_analytic, RayMethod::bullet, RayMethod::brute_force};
 }  // namespace
 
-TEST_CASE("a parked car between the eye and a rival hides it; removing it reveals it") {
+TEST_CASE("a parked car between the eye and a rival hides it, removing it reveals it") {
   for (RayMethod m : kMethods) {
     CAPTURE(static_cast<int>(m));
     World w;

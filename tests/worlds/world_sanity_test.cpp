@@ -41,7 +41,7 @@ static std::string world(const std::string& ego_points, const std::string& occlu
 
 static const std::string kEgoOk = R"(<point x="1.75" y="-40"/><point x="1.75" y="3"/>)";
 
-TEST_CASE("a sane world loads; the shipped worlds pass the checks") {
+TEST_CASE("a sane world loads, the shipped worlds pass the checks") {
   CHECK(error_of(world(kEgoOk)) == "");
   CHECK_NOTHROW(worlds::load_world(std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml"));
   const auto fw = worlds::load_world(std::string(EFSIM_SOURCE_DIR) + "/worlds/four_way_stop.xml");
