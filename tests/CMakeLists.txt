@@ -49,7 +49,7 @@ endforeach()
 # seeds diffed byte for byte. After an intended behaviour change:
 #   cmake --build build --target golden_update    (then review git diff tests/golden)
 # doctest names with ';' are split by CTest's discovery and silently run nothing.
-add_test(NAME "tests: no ';' in a test case name" COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_case_names.sh ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME "tests: no semicolon in a test case name" COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_case_names.sh ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME golden COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh check $<TARGET_FILE:efsim>
                              ${PROJECT_SOURCE_DIR})
 add_custom_target(golden_update COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh update
