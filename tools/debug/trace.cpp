@@ -514,6 +514,8 @@ Trace parse_trace_file(const std::string& content, const std::string& source) {
       j = nlohmann::ordered_json::parse(line);
     } catch (const nlohmann::ordered_json::parse_error& e) {
       c.fail(std::string("malformed JSON: ") + e.what());
+    } catch (const nlohmann::ordered_json::out_of_range&) {  // 1e999: it escaped without FILE:LINE
+      c.fail("a number out of the double range (not finite)");
     }
     // nlohmann reads 1e999 as inf, which the writer refuses: so does the reader.
     try {
