@@ -39,7 +39,7 @@ double mean_of(const std::string& out) {
 }
 }  // namespace
 
-TEST_CASE("cli: model solve --solver pbvi writes many vectors per action; simulate scores them") {
+TEST_CASE("cli: model solve --solver pbvi writes many vectors per action - simulate scores them") {
   TempDir tmp;
   write_text(tmp / "tiger.pomdp", kTiger);
   const std::string pomdp = "'" + (tmp / "tiger.pomdp").string() + "'";

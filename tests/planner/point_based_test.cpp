@@ -58,7 +58,7 @@ TEST_CASE("policy: AlphaPolicy takes the max over each action's vectors, -inf wi
   CHECK_THROWS_WITH_AS(p.check(2, 4), "policy: vector 1 has action 7, model has 4 actions", std::invalid_argument);
 }
 
-TEST_CASE("policy: ConstantPolicy wants one action and no belief; MODIA keeps no DC for it") {
+TEST_CASE("policy: ConstantPolicy wants one action and no belief - MODIA keeps no DC for it") {
   const ConstantPolicy go = always_go_policy();
   CHECK(go.num_actions() == 3);
   CHECK_FALSE(go.needs_belief());
@@ -108,7 +108,7 @@ TEST_CASE("pbvi: Tiger reaches the optimal value from below, with several listen
   CHECK(v <= q.value(kHalf));
 }
 
-TEST_CASE("pbvi: the same seed gives the same vectors; options are checked") {
+TEST_CASE("pbvi: the same seed gives the same vectors - options are checked") {
   const Pomdp m = tiger();
   PointBasedOptions o;
   o.belief_points = 50;
@@ -127,7 +127,7 @@ TEST_CASE("pbvi: the same seed gives the same vectors; options are checked") {
                        "point-based solver: needs a discount < 1 (the model's is 1.000000)", std::invalid_argument);
 }
 
-TEST_CASE("simulate: Tiger's returns match the values the policies promise; bad arguments are refused") {
+TEST_CASE("simulate: Tiger's returns match the values the policies promise - bad arguments are refused") {
   const Pomdp m = tiger();
   const QmdpPolicy q = solve_qmdp(m);
   const SolvedPolicy p = solve_policy("pbvi", m);
@@ -153,7 +153,7 @@ TEST_CASE("registry: solvers by name") {
   CHECK(q.summary.rfind("QMDP: ", 0) == 0);
 }
 
-TEST_CASE("alpha file: many vectors per action round trip; bad lines name FILE:LINE") {
+TEST_CASE("alpha file: many vectors per action round trip - bad lines name FILE:LINE") {
   const SolvedPolicy p = solve_policy("pbvi", tiger());
   const AlphaPolicy back = parse_alpha(alpha_to_text(p.policy), "t.alpha", 2, 3);
   CHECK(back.alpha == p.policy.alpha);
