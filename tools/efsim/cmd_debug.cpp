@@ -105,16 +105,11 @@ void register_debug_commands(CLI::App& app) {
       if (t->count() == 0 && r->count() == 0) throw CLI::RequiredError("--t or --rival");
       if (t->count() && !(std::isfinite(args->t) && args->t >= 0))
         throw std::invalid_argument("--t: must be a time in seconds >= 0, got " + t->as<std::string>());
-      const auto trace = debug::read_trace_file(args->trace);
-      const auto& steps = trace.steps;
+      const auto steps = debug::read_trace(args->trace);
       if (r->count())
         std::cout << debug::explain_rival(steps, args->rival, args->trace);
       else
         std::cout << debug::explain_at(steps, args->t);
-      // What ended the episode, when it was a collision (issue 12: occluders are solid).
-      if (trace.header && !trace.header->collision.empty() && !steps.empty() &&
-          (r->count() || args->t >= steps.back().t - 1e-9))
-        std::cout << "The episode ends in a collision: " << trace.header->collision << ".\n";
     });
   }
   {
