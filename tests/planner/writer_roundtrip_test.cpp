@@ -14,6 +14,7 @@
 #include "planner/history_io.h"
 #include "planner/model_file.h"
 #include "planner/pomdp_file.h"
+#include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
 
 using namespace efsim::planner;

@@ -36,8 +36,7 @@ struct ImportArgs {
 std::string data_file(const std::string& rel) {
   std::error_code ec;
   if (fs::exists(rel, ec)) return rel;
-  const fs::path installed = fs::path(EFSIM_DATA_DIR) / fs::path(rel).filename();
-  return fs::exists(installed, ec) ? installed.string() : rel;
+  return shipped_world_file(fs::path(rel).filename().string());
 }
 
 std::string find_on_path(const std::string& exe) {
