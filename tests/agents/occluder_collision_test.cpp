@@ -41,7 +41,7 @@ agents::EpisodeOptions always_go() {
 
 TEST_CASE("occluders: the ego driving into a parked car on its route is a collision with it") {
   // Westbound lane after the left turn, 15 m past the junction: the ego's path.
-  const auto sc = with_occluders(kCross, "yes", "<parked_car x=\"-15\" y=\"1.75\" length=\"4.5\" width=\"1.8\"/>");
+  const auto sc = with_occluders(kCross, "yes", "<parked_car x=\"-15\" y=\"1.75\" length=\"4.5\" width=\"1.8\" allow_on_route=\"true\"/>");
   const auto model = planner::make_stop_uncontrolled();
   const auto policy = planner::solve_qmdp(model);
   const auto r = agents::run_episode(sc, agents::select_environment(sc, "yes-none-normal"), 0, model, policy, always_go());
@@ -63,7 +63,7 @@ TEST_CASE("occluders: the ego driving into a parked car on its route is a collis
 }
 
 TEST_CASE("occluders: a building over the junction stops the episode as a collision with the building") {
-  const auto sc = with_occluders(kCross, "yes", "<building x=\"0\" y=\"0\" length=\"6\" width=\"6\"/>");
+  const auto sc = with_occluders(kCross, "yes", "<building x=\"0\" y=\"0\" length=\"6\" width=\"6\" allow_on_route=\"true\"/>");
   const auto model = planner::make_stop_uncontrolled();
   const auto policy = planner::solve_qmdp(model);
   const auto r = agents::run_episode(sc, agents::select_environment(sc, "yes-none-normal"), 1, model, policy, always_go());
@@ -74,7 +74,7 @@ TEST_CASE("occluders: a building over the junction stops the episode as a collis
 
 TEST_CASE("occluders: a parked car on the ego's start is refused, naming it") {
   // The ego's front starts 10 m before the line (y = -6): its centre at (1.75, -18.25).
-  const auto sc = with_occluders(kT, "no", "<parked_car x=\"1.75\" y=\"-19\" length=\"4.5\" width=\"1.8\"/>");
+  const auto sc = with_occluders(kT, "no", "<parked_car x=\"1.75\" y=\"-19\" length=\"4.5\" width=\"1.8\" allow_on_route=\"true\"/>");
   const auto model = planner::make_stop_uncontrolled();
   const auto policy = planner::solve_qmdp(model);
   CHECK_THROWS_WITH_AS(agents::EpisodeStepper(sc, agents::select_environment(sc, "no-low-normal"), 0, model, policy),
@@ -86,7 +86,7 @@ TEST_CASE("occluders: a parked car on the ego's start is refused, naming it") {
 }
 
 TEST_CASE("occluders: rivals brake for a truck parked in their lane and never spawn inside it") {
-  const auto sc = with_occluders(kCross, "yes", "<parked_car x=\"-40\" y=\"-1.75\" length=\"8\" width=\"2.5\" height=\"3\"/>");
+  const auto sc = with_occluders(kCross, "yes", "<parked_car x=\"-40\" y=\"-1.75\" length=\"8\" width=\"2.5\" height=\"3\" allow_on_route=\"true\"/>");
   const auto env = agents::select_environment(sc, "yes-high-normal");
   sim::World world;
   const int truck = world.add_occluder(sc.occluders.back().box, 3, sim::BodyRole::parked_car);
@@ -115,7 +115,7 @@ TEST_CASE("occluders: rivals brake for a truck parked in their lane and never sp
 }
 
 TEST_CASE("occluders: a rival too fast to stop for a truck in its lane ends the episode, named") {
-  const auto sc = with_occluders(kCross, "yes", "<parked_car x=\"-50\" y=\"-1.75\" length=\"8\" width=\"2.5\" height=\"3\"/>");
+  const auto sc = with_occluders(kCross, "yes", "<parked_car x=\"-50\" y=\"-1.75\" length=\"8\" width=\"2.5\" height=\"3\" allow_on_route=\"true\"/>");
   const auto model = planner::make_stop_uncontrolled();
   const auto policy = planner::solve_qmdp(model);
   int rival_hits = 0;

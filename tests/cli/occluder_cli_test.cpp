@@ -25,7 +25,7 @@ std::string world_with(const TempDir& dir, const std::string& file, const std::s
 
 TEST_CASE("occluder cli: run into a parked car -> outcome collision with what was hit, in episode.json and the trace header") {
   TempDir d;
-  const std::string w = world_with(d, kCross, "yes", "<parked_car x=\"-15\" y=\"1.75\" length=\"4.5\" width=\"1.8\"/>");
+  const std::string w = world_with(d, kCross, "yes", "<parked_car x=\"-15\" y=\"1.75\" length=\"4.5\" width=\"1.8\" allow_on_route=\"true\"/>");
   const auto r = run_efsim("run --world '" + w + "' --env yes-none-normal --seed 0 --policy always-go --out '" +
                            (d / "run").string() + "'");
   REQUIRE(r.status == 0);
@@ -43,7 +43,7 @@ TEST_CASE("occluder cli: run into a parked car -> outcome collision with what wa
 TEST_CASE("occluder cli: an ego start inside a parked car is refused, exit 1, one line") {
   TempDir d;
   const std::string w = world_with(d, std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml", "no",
-                                   "<parked_car x=\"1.75\" y=\"-19\" length=\"4.5\" width=\"1.8\"/>");
+                                   "<parked_car x=\"1.75\" y=\"-19\" length=\"4.5\" width=\"1.8\" allow_on_route=\"true\"/>");
   const auto r = run_efsim("run --world '" + w + "' --env no-low-normal --seed 0 --out '" + (d / "run").string() + "'");
   CHECK(r.status == 1);
   CHECK(r.err == "efsim: " + w +

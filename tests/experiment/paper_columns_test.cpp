@@ -30,6 +30,7 @@ TEST_CASE("results: paper_* columns only for the paper's holdout") {
     for (std::uint64_t s = 0; s < 2; ++s) {
       TrialRow r{h, kExperienceFilter, 1, s, {}, 0, 0, 0};
       r.raw.collision_risk = r.raw.discomfort = r.raw.time_taken = 1;
+      r.raw.outcome = "goal";  // trials.csv refuses an empty outcome
       t.push_back(r);
       r.method = kExplicitTraining;
       r.effort = 0;

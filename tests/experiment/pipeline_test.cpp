@@ -133,6 +133,7 @@ TEST_CASE("the claims compare paired seeds: a method that is always better holds
       TrialRow ef{"no-low-normal", kExperienceFilter, e, s, {}, 0, 0, 0};
       ef.raw.collision_risk = 0.2 + 0.01 * static_cast<double>(s);
       ef.raw.discomfort = ef.raw.time_taken = 1;
+      ef.raw.outcome = "goal";  // trials.csv refuses an empty outcome
       TrialRow en = ef;
       en.method = kEntireDataset;
       en.raw.collision_risk += 0.1;
@@ -141,6 +142,7 @@ TEST_CASE("the claims compare paired seeds: a method that is always better holds
     }
   TrialRow ex{"no-low-normal", kExplicitTraining, 0, 0, {}, 0, 0, 0};
   ex.raw.collision_risk = 1.0;
+  ex.raw.outcome = "goal";
   t.push_back(ex);
   normalize_trials(t);
   CHECK(t.back().collision_risk_norm == doctest::Approx(1.0));
