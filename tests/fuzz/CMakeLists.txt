@@ -32,8 +32,11 @@ endfunction()
 # Filter, kernel fitting (OpenMP) and the .alpha writer are not), so the fuzz
 # step does not compile the rest.
 set(fuzz_planner_srcs)
+# (alpha_policy .. solver_registry: QmdpPolicy is an AlphaPolicy, and the
+# world reader checks <modia solver> against the solver registry.)
 foreach(f atomic_file belief belief_summary environment factored_space history_io model_file modia pomdp
-          pomdp_file qmdp stop_uncontrolled transition_counts)
+          pomdp_file qmdp stop_uncontrolled transition_counts alpha_policy belief_policy constant_policy
+          point_based solver_registry)
   list(APPEND fuzz_planner_srcs ${root}/planner/${f}.cpp)
 endforeach()
 efsim_fuzz_lib(fuzz_planner ${fuzz_planner_srcs})
@@ -58,7 +61,10 @@ efsim_fuzz(pomdp LIBS fuzz_planner)
 efsim_fuzz(model_json LIBS fuzz_planner)
 efsim_fuzz(params_json LIBS fuzz_planner)
 efsim_fuzz(hist LIBS fuzz_planner)
-efsim_fuzz(world_xml LIBS efsim::bullet tinyxml2::tinyxml2 SOURCES ${root}/worlds/world_file.cpp ${root}/agents/scenario.cpp)
+efsim_fuzz(world_xml LIBS fuzz_planner efsim::bullet tinyxml2::tinyxml2
+           SOURCES ${root}/worlds/world_file.cpp ${root}/worlds/world_sanity.cpp ${root}/agents/scenario.cpp
+           ${root}/agents/driver_model.cpp ${root}/agents/driver_idm.cpp ${root}/agents/driver_krauss.cpp
+           ${root}/sim/geometry.cpp)
 efsim_fuzz(experiment_config LIBS fuzz_planner tinyxml2::tinyxml2 SOURCES ${root}/tools/experiment/config.cpp)
 efsim_fuzz(trace_jsonl LIBS fuzz_planner efsim::bullet SOURCES ${root}/tools/debug/trace.cpp)
 efsim_fuzz(trace_csv LIBS fuzz_planner PNG::PNG Freetype::Freetype PkgConfig::CAIRO
