@@ -18,39 +18,12 @@
 #include <string>
 
 #include "planner/belief.h"
+#include "planner/sampling.h"
 
 namespace efsim::planner {
 
 namespace {
 
-// Hand-written so every libstdc++ gives the same numbers.
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-std::size_t uniform_index(std::mt19937_64& rng, std::size_t n) {
-  const auto k = static_cast<std::size_t>(uniform01(rng) * static_cast<double>(n));
-  return k < n ? k : n - 1;
-}
-template <class Entries>
-std::size_t sample_entry(const Entries& row, std::mt19937_64& rng) {
-  const double u = uniform01(rng);
-  double acc = 0;
-  for (const auto& e : row) {
-    acc += e.p;
-    if (u < acc) return static_cast<std::size_t>(e.col);
-  }
-  return static_cast<std::size_t>(row.back().col);  // rounding: the last entry
-}
-std::size_t sample_dense(const std::vector<double>& p, std::mt19937_64& rng) {
-  const double u = uniform01(rng);
-  double acc = 0;
-  std::size_t last = 0;
-  for (std::size_t s = 0; s < p.size(); ++s) {
-    if (p[s] <= 0) continue;
-    last = s;
-    acc += p[s];
-    if (u < acc) return s;
-  }
-  return last;
-}
 double dot(const std::vector<double>& b, const std::vector<double>& a) {
   double sum = 0;
   for (std::size_t s = 0; s < b.size(); ++s) sum += b[s] * a[s];

@@ -8,34 +8,9 @@
 #include <vector>
 
 #include "planner/belief.h"
+#include "planner/sampling.h"
 
 namespace efsim::planner {
-
-namespace {
-// Hand-written so every libstdc++ gives the same numbers.
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-std::size_t sample_row(std::span<const SparseRows::Entry> row, std::mt19937_64& rng) {
-  const double u = uniform01(rng);
-  double acc = 0;
-  for (const auto& e : row) {
-    acc += e.p;
-    if (u < acc) return static_cast<std::size_t>(e.col);
-  }
-  return static_cast<std::size_t>(row.back().col);
-}
-std::size_t sample_dense(const std::vector<double>& p, std::mt19937_64& rng) {
-  const double u = uniform01(rng);
-  double acc = 0;
-  std::size_t last = 0;
-  for (std::size_t s = 0; s < p.size(); ++s) {
-    if (p[s] <= 0) continue;
-    last = s;
-    acc += p[s];
-    if (u < acc) return s;
-  }
-  return last;
-}
-}  // namespace
 
 SimulationResult simulate_policy(const Pomdp& m, const BeliefPolicy& policy, int episodes, int horizon,
                                  std::uint64_t seed) {
@@ -58,8 +33,8 @@ SimulationResult simulate_policy(const Pomdp& m, const BeliefPolicy& policy, int
       const auto au = static_cast<std::size_t>(a);
       ret += disc * m.reward(s, au);
       disc *= m.discount;
-      const std::size_t s2 = sample_row(m.T[au].row(s), rng);
-      const std::size_t o = sample_row(m.Z[au].row(s2), rng);
+      const std::size_t s2 = sample_entry(m.T[au].row(s), rng);
+      const std::size_t o = sample_entry(m.Z[au].row(s2), rng);
       updater.update(b, a, static_cast<int>(o), next);
       b.swap(next);
       s = s2;
