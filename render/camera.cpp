@@ -55,6 +55,17 @@ void check_size(int width, int height) {
     throw std::invalid_argument("camera: image size must be positive, got " +
                                 std::to_string(width) + "x" + std::to_string(height));
 }
+// A camera from its projection and view, with the eye (for shading and
+// what the camera can see) and the image size.
+Camera make_camera(const Mat4& proj, const Mat4& view, const Vec3& eye, int width, int height) {
+  Camera cam;
+  cam.view_proj = mat_mul(proj, view);
+  cam.width = width;
+  cam.height = height;
+  cam.eye = eye;
+  return cam;
+}
+
 }  // namespace
 
 Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up) {
@@ -103,12 +114,7 @@ Camera topdown_camera(sim::Vec2 c, double half_extent, int width, int height) {
   const Vec3 eye{c.x, c.y, 200};
   const Mat4 view = look_at(eye, {c.x, c.y, 0}, {0, 1, 0});
   const Mat4 proj = ortho(-h.x, h.x, -h.y, h.y, 1, 400);
-  Camera cam;
-  cam.view_proj = mat_mul(proj, view);
-  cam.width = width;
-  cam.height = height;
-  cam.eye = eye;
-  return cam;
+  return make_camera(proj, view, eye, width, height);
 }
 
 Camera topdown_camera(const sim::StaticScene& scene, int width, int height) {
@@ -124,12 +130,7 @@ Camera chase_camera(const sim::Pose2& ego, sim::Vec2 target, int width, int heig
   const Mat4 view = look_at(eye, {target.x, target.y, 0}, {0, 0, 1});
   const Mat4 proj = perspective(o.fovy_deg * std::numbers::pi / 180,
                                 static_cast<double>(width) / height, o.near, o.far);
-  Camera cam;
-  cam.view_proj = mat_mul(proj, view);
-  cam.width = width;
-  cam.height = height;
-  cam.eye = eye;
-  return cam;
+  return make_camera(proj, view, eye, width, height);
 }
 
 Camera chase_camera(const sim::Pose2& ego, int width, int height, const ChaseOptions& o) {

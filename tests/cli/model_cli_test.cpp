@@ -8,29 +8,11 @@
 #include "planner/pomdp_file.h"
 #include "planner/stop_uncontrolled.h"
 #include "tests/cli/cli_runner.h"
+#include "tests/cli/tiger_pomdp.h"
 
 using namespace efsim::test;
 
 namespace {
-const char* kTiny = R"(discount: 0.95
-values: reward
-states: tiger-left tiger-right
-actions: listen open-left open-right
-observations: obs-left obs-right
-T: listen identity
-T: open-left uniform
-T: open-right uniform
-O: listen
-0.85 0.15
-0.15 0.85
-O: open-left uniform
-O: open-right uniform
-R: listen : * : * : * -1
-R: open-left : tiger-left : * : * -100
-R: open-left : tiger-right : * : * 10
-R: open-right : tiger-left : * : * 10
-R: open-right : tiger-right : * : * -100
-)";
 
 std::vector<double> alpha_line(const std::string& text, int vector) {
   std::istringstream in(text);
@@ -87,7 +69,7 @@ TEST_CASE("cli: model export writes the prior model, with --params applied") {
 
 TEST_CASE("cli: model solve writes QMDP alpha vectors in .alpha format") {
   TempDir tmp;
-  write_text(tmp / "tiny.pomdp", kTiny);
+  write_text(tmp / "tiny.pomdp", kTigerPomdp);
   auto r = run_efsim("model solve --pomdp '" + (tmp / "tiny.pomdp").string() + "' --out '" +
                      (tmp / "tiny.alpha").string() + "'");
   REQUIRE(r.status == 0);
@@ -106,7 +88,7 @@ TEST_CASE("cli: model solve writes QMDP alpha vectors in .alpha format") {
 
 TEST_CASE("cli: model info prints sizes, nonzeros and the start action") {
   TempDir tmp;
-  write_text(tmp / "tiny.pomdp", kTiny);
+  write_text(tmp / "tiny.pomdp", kTigerPomdp);
   auto r = run_efsim("model info --pomdp '" + (tmp / "tiny.pomdp").string() + "'");
   REQUIRE(r.status == 0);
   CHECK(r.out.find("states: 2\nactions: 3\nobservations: 2\n") != std::string::npos);

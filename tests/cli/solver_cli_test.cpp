@@ -8,29 +8,11 @@
 
 #include "planner/alpha_file.h"
 #include "tests/cli/cli_runner.h"
+#include "tests/cli/tiger_pomdp.h"
 
 using namespace efsim::test;
 
 namespace {
-const char* kTiger = R"(discount: 0.95
-values: reward
-states: tiger-left tiger-right
-actions: listen open-left open-right
-observations: obs-left obs-right
-T: listen identity
-T: open-left uniform
-T: open-right uniform
-O: listen
-0.85 0.15
-0.15 0.85
-O: open-left uniform
-O: open-right uniform
-R: listen : * : * : * -1
-R: open-left : tiger-left : * : * -100
-R: open-left : tiger-right : * : * 10
-R: open-right : tiger-left : * : * 10
-R: open-right : tiger-right : * : * -100
-)";
 
 double mean_of(const std::string& out) {
   const auto at = out.find("mean discounted return: ");
@@ -41,7 +23,7 @@ double mean_of(const std::string& out) {
 
 TEST_CASE("cli: model solve --solver pbvi writes many vectors per action - simulate scores them") {
   TempDir tmp;
-  write_text(tmp / "tiger.pomdp", kTiger);
+  write_text(tmp / "tiger.pomdp", kTigerPomdp);
   const std::string pomdp = "'" + (tmp / "tiger.pomdp").string() + "'";
   auto r = run_efsim("model solve --solver pbvi --pomdp " + pomdp + " --out '" + (tmp / "p.alpha").string() + "'");
   REQUIRE(r.status == 0);
@@ -65,7 +47,7 @@ TEST_CASE("cli: model solve --solver pbvi writes many vectors per action - simul
 
 TEST_CASE("cli: bad solver names and bad .alpha files fail with the exact message") {
   TempDir tmp;
-  write_text(tmp / "tiger.pomdp", kTiger);
+  write_text(tmp / "tiger.pomdp", kTigerPomdp);
   const std::string pomdp = "'" + (tmp / "tiger.pomdp").string() + "'";
   auto r = run_efsim("model solve --solver sarsop --pomdp " + pomdp + " --out '" + (tmp / "x.alpha").string() + "'");
   CHECK(r.status != 0);
