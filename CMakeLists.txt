@@ -97,7 +97,7 @@ install(TARGETS ${efsim_exported} EXPORT efsimTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/efsim)
 install(TARGETS efsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES worlds/t_intersection.xml worlds/table1.xml worlds/four_way_stop.xml worlds/opendrive.typ.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/efsim/worlds)
+install(FILES worlds/t_intersection.xml worlds/table1.xml worlds/table1-four-way.xml worlds/four_way_stop.xml worlds/opendrive.typ.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/efsim/worlds)
 set(EFSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/efsim)
 install(EXPORT efsimTargets NAMESPACE efsim:: DESTINATION ${EFSIM_CMAKE_DIR})
 configure_package_config_file(cmake/efsimConfig.cmake.in ${PROJECT_BINARY_DIR}/efsimConfig.cmake

@@ -71,4 +71,12 @@ std::vector<std::string> environment_names(const Scenario& scenario) {
   return out;
 }
 
+planner::EnvironmentSpace environment_space(const Scenario& scenario) {
+  std::vector<std::pair<std::string, int>> densities;
+  for (const auto& d : scenario.densities) densities.emplace_back(d.name, d.vehicles);
+  std::vector<std::string> behaviors;
+  for (const auto& b : scenario.behaviors) behaviors.push_back(b.name);
+  return planner::EnvironmentSpace::from_world(scenario.visibilities, densities, behaviors);
+}
+
 }  // namespace efsim::agents

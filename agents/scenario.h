@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/environment.h"
 #include "planner/modia_config.h"
 #include "sim/geometry.h"
 #include "sim/snapshot.h"
@@ -184,5 +185,12 @@ EnvSelection select_environment(const Scenario& scenario, const std::string& nam
 // density, then behavior, each in file order (for the shipped world this is
 // planner::all_environments()' order).
 std::vector<std::string> environment_names(const Scenario& scenario);
+// The scenario's environments for learning and the filter: its visibility
+// variants, densities and behaviors in declared order, coordinates by the
+// paper's coding (planner::EnvironmentSpace: visibility 0,1,..., density =
+// vehicles, behavior 1,2,...). The shipped world gives
+// planner::EnvironmentSpace::paper(). Throws std::invalid_argument when the
+// presets do not make a space (planner::EnvironmentSpace::check()).
+planner::EnvironmentSpace environment_space(const Scenario& scenario);
 
 }  // namespace efsim::agents

@@ -115,7 +115,15 @@ std::vector<SparseRows> mix_tables(std::span<const std::vector<SparseRows>> tabl
 FilterResult experience_filter(std::span<const ModelFile> sources, const std::string& target_env,
                                const FilterOptions& options) {
   if (sources.empty()) throw std::invalid_argument("experience filter: no source model");
-  const Environment target = parse_environment(target_env);
+  // The target is named in the sources' space (their world's environments);
+  // sources of two worlds have no common coordinates.
+  const EnvironmentSpace& space = sources[0].space;
+  for (const auto& s : sources)
+    if (s.space != space)
+      throw std::invalid_argument("experience filter: source '" + s.env + "' was learned in a world whose environments are " +
+                                  s.space.describe() + ", but source '" + sources[0].env + "' in one whose are " +
+                                  space.describe());
+  const Environment target = space.parse(target_env);
   for (const auto& s : sources)
     if (!same_params(s.params, sources[0].params))
       throw std::invalid_argument("experience filter: source '" + s.env + "' has params different from '" +
@@ -124,7 +132,8 @@ FilterResult experience_filter(std::span<const ModelFile> sources, const std::st
   auto& m = r.model;
   m.kind = ModelFile::Kind::filtered;
   m.env = target_env;
-  m.coordinates = coordinates(target);
+  m.space = space;
+  m.coordinates = space.coordinates(target);
   m.params = sources[0].params;
   m.method = filter_method_name(options.method);
   const std::size_t n = sources.size();

@@ -79,6 +79,30 @@ class Reader {
     if (!j.is_string()) fail(field, "want a string, got " + std::string(j.type_name()));
     return j.get<std::string>();
   }
+  EnvironmentSpace space(const json& j) const {
+    if (!j.is_object()) fail("environments", "want an object {visibility, density, behavior}");
+    for (const auto& [key, value] : j.items())
+      if (key != "visibility" && key != "density" && key != "behavior") fail("environments", "unknown key '" + key + "'");
+    EnvironmentSpace s;
+    const std::pair<const char*, std::vector<AxisValue>*> axes[] = {
+        {"visibility", &s.visibility}, {"density", &s.density}, {"behavior", &s.behavior}};
+    for (const auto& [axis, values] : axes) {
+      const std::string f = std::string("environments.") + axis;
+      if (!j.contains(axis)) fail(f, "missing");
+      const auto& a = array(j[axis], f);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const std::string fi = f + "[" + std::to_string(i) + "]";
+        const auto& v = array(a[i], fi, 2);
+        values->push_back({str(v[0], fi + ".name"), num(v[1], fi + ".coord")});
+      }
+    }
+    try {
+      s.check();
+    } catch (const std::exception& e) {
+      fail("environments", e.what());
+    }
+    return s;
+  }
   StopUncontrolledParams params(const json& j) const {
     if (!j.is_object()) fail("params", "want an object");
     StopUncontrolledParams p;
@@ -118,10 +142,16 @@ bool same_params(const StopUncontrolledParams& a, const StopUncontrolledParams& 
 
 ModelFile ModelFile::learned(const std::string& env, const TransitionCounts& counts, double prior_count,
                              const StopUncontrolledParams& params) {
+  return learned(EnvironmentSpace::paper(), env, counts, prior_count, params);
+}
+
+ModelFile ModelFile::learned(const EnvironmentSpace& space, const std::string& env, const TransitionCounts& counts,
+                             double prior_count, const StopUncontrolledParams& params) {
   ModelFile m;
   m.kind = Kind::learned;
   m.env = env;
-  m.coordinates = planner::coordinates(parse_environment(env));
+  m.space = space;
+  m.coordinates = space.coordinates(space.parse(env));
   m.params = params;
   m.prior_count = prior_count;
   m.counts = counts;
@@ -178,6 +208,17 @@ std::string model_to_json_text(const ModelFile& model) {
   put("env", model.env);
   put("coordinates", ojson::array({number(model.coordinates[0]), number(model.coordinates[1]),
                                    number(model.coordinates[2])}));
+  if (model.space != EnvironmentSpace::paper()) {
+    ojson sp = ojson::object();
+    const std::pair<const char*, const std::vector<AxisValue>*> axes[] = {
+        {"visibility", &model.space.visibility}, {"density", &model.space.density}, {"behavior", &model.space.behavior}};
+    for (const auto& [axis, values] : axes) {
+      ojson a = ojson::array();
+      for (const auto& v : *values) a.push_back(ojson::array({v.name, number(v.coord)}));
+      sp[axis] = a;
+    }
+    put("environments", sp);
+  }
   std::string out = "{\n";
   auto emit = [&](const std::string& k, const std::string& v, bool last) {
     out += "  " + ojson(k).dump() + ": " + v + (last ? "\n" : ",\n");
@@ -246,7 +287,8 @@ ModelFile model_from_json_text(const std::string& text, const std::string& name)
   const json j = parse_json_text(text, name);
   Reader r(name);
   if (!j.is_object()) r.fail("model", "want a JSON object");
-  static const std::set<std::string> common{"format", "version", "kind", "env", "coordinates", "params"};
+  static const std::set<std::string> common{"format", "version", "kind", "env", "coordinates", "environments",
+                                            "params"};
   static const std::set<std::string> learned_keys{"prior_count", "counts"};
   static const std::set<std::string> filtered_keys{"method", "sigma", "lengthscales", "sources", "T"};
   if (!j.contains("kind")) r.fail("kind", "missing (want learned|filtered)");
@@ -266,8 +308,9 @@ ModelFile model_from_json_text(const std::string& text, const std::string& name)
   if (r.str(need("format"), "format") != kFormat) r.fail("format", "want \"efsim-model\"");
   if (r.index(need("version"), "version", kVersion + 1) != kVersion) r.fail("version", "want 1");
   m.env = r.str(need("env"), "env");
+  if (j.contains("environments")) m.space = r.space(j["environments"]);
   try {
-    m.coordinates = coordinates(parse_environment(m.env));
+    m.coordinates = m.space.coordinates(m.space.parse(m.env));
   } catch (const std::exception& e) {
     r.fail("env", e.what());
   }

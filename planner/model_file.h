@@ -12,6 +12,11 @@
 //            "params":{...},"T":[[s,a,[[s',p],...]],...]}
 //   T lists every (s,a) row, sparsely (zero entries omitted).
 // Coordinates are raw (SPEC §4 coding), not normalized.
+// A model of a world whose environments are not the paper's 18 also records
+// its space, so it is never read against another world's axes:
+//   "environments":{"visibility":[["no",0],["hedge",1]],"density":[["low",3],...],
+//                   "behavior":[["cautious",1],...]}
+// (absent: the paper's space, so the paper's model files are as before).
 #pragma once
 #include <string>
 #include <vector>
@@ -34,6 +39,7 @@ struct ModelFile {
   Kind kind = Kind::learned;
   std::string env;                // learned: the data's env; filtered: the target env
   EnvPoint coordinates{0, 0, 0};  // raw coordinates of env
+  EnvironmentSpace space = EnvironmentSpace::paper();  // the world's axes env is named in
   StopUncontrolledParams params;  // the prior: T_prior (learned) and Z, R (both kinds)
 
   // kind == learned
@@ -47,7 +53,11 @@ struct ModelFile {
   std::vector<SourceWeight> sources;
   std::vector<SparseRows> T;         // T[a].row(s)
 
+  // In the paper's space; throws std::invalid_argument for an env not in it.
   static ModelFile learned(const std::string& env, const TransitionCounts& counts,
+                           double prior_count = 2000, const StopUncontrolledParams& params = {});
+  // In `space` (a world's environments).
+  static ModelFile learned(const EnvironmentSpace& space, const std::string& env, const TransitionCounts& counts,
                            double prior_count = 2000, const StopUncontrolledParams& params = {});
 };
 

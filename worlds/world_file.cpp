@@ -347,20 +347,37 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
       }
     } else if (n == "environments") {
       e.finish(false);
+      std::map<int, std::pair<std::string, int>> vehicle_counts;  // vehicles -> (density, line)
       for (const auto* x : e.children({"visibility", "density", "behavior"})) {
         Elem xe(x, file);
         const std::string xn = x->Name();
+        // The names make VIS-DENSITY-BEHAVIOR and the experiment config's
+        // comma lists (planner::EnvironmentSpace::check()).
+        const auto value_name = [&] {
+          const std::string v = xe.text("name", "", true);
+          if (v.empty() || v.find_first_of("-, \t\r\n") != std::string::npos || v == "all")
+            xe.fail(xe.tag() + " attribute 'name': '" + v +
+                    "' cannot name an environment part (want no '-', ',' or blanks, and not \"all\")");
+          return v;
+        };
         if (xn == "visibility") {
-          sc.visibilities.push_back(xe.text("name", "", true));
+          sc.visibilities.push_back(value_name());
           unique_name(xe, "visibility", sc.visibilities.back());
         } else if (xn == "density") {
           agents::DensityPreset d;
-          d.name = xe.text("name", "", true);
+          d.name = value_name();
           unique_name(xe, "density", d.name);
           d.vehicles = xe.integer("vehicles", 5, 0, 1000, true);
+          // The vehicle count is the density's coordinate for the filter.
+          const auto [it, fresh] = vehicle_counts.emplace(d.vehicles, std::make_pair(d.name, x->GetLineNum()));
+          if (!fresh)
+            xe.fail(xe.tag() + " attribute 'vehicles': " + std::to_string(d.vehicles) + " is also density '" +
+                    it->second.first + "' (line " + std::to_string(it->second.second) +
+                    "): the vehicle count is the density's coordinate, so each density needs its own");
           sc.densities.push_back(d);
         } else {
           agents::BehaviorPreset b;
+          value_name();
           read_behavior(xe, b);
           unique_name(xe, "behavior", b.name);
           sc.behaviors.push_back(b);

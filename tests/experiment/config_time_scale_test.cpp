@@ -3,6 +3,7 @@
 // with FILE:LINE: message.
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,8 @@ using efsim::test::write_text;
 namespace {
 std::string load_error(const std::string& xml) {
   TempDir dir;
+  // The config's environments are its world's: w.xml is the shipped world.
+  std::filesystem::copy_file(std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml", dir / "w.xml");
   write_text(dir / "c.xml", xml);
   try {
     load_experiment_config(dir / "c.xml");
@@ -45,6 +48,8 @@ TEST_CASE("table1.xml: decision period 0.5 s, belief counting, exploration 0.1, 
   CHECK(p.efforts == c.efforts);
   // Left out: the paper's values (the world's own period).
   const TempDir dir;
+  // The config's environments are its world's: w.xml is the shipped world.
+  std::filesystem::copy_file(std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml", dir / "w.xml");
   write_text(dir / "m.xml", "<experiment><world file=\"w.xml\"/></experiment>");
   const auto m = load_experiment_config(dir / "m.xml");
   CHECK(m.decision_period_s < 0);

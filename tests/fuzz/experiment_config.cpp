@@ -6,7 +6,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    (void)efsim::experiment::parse_experiment_config(efsim::fuzz::input(data, size), "fuzz/table1.xml");
+    (void)efsim::experiment::parse_experiment_config(efsim::fuzz::input(data, size), "fuzz/table1.xml",
+                                                    efsim::planner::EnvironmentSpace::paper());
   } catch (const std::exception& e) {
     efsim::fuzz::check_message(e);
   }

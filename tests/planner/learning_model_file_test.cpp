@@ -198,3 +198,78 @@ TEST_CASE("learning: bad filtered model files are errors naming the field") {
   j["method"] = "magic";
   CHECK(parse_error(with(j)) == "m.json: method: unknown method 'magic'");
 }
+
+namespace {
+EnvironmentSpace hedge_space() {
+  return EnvironmentSpace::from_world({"hedge", "truck", "open"}, {{"sparse", 3}, {"busy", 10}},
+                                      {"cautious", "normal", "aggressive"});
+}
+}  // namespace
+
+TEST_CASE("model file: another world's model records its environments, the paper's does not") {
+  CHECK(model_to_json_text(small_learned()).find("\"environments\"") == std::string::npos);
+  TransitionCounts m;
+  m.add(0, kGo, 1, 3);
+  const auto model = ModelFile::learned(hedge_space(), "truck-busy-normal", m, 2.0);
+  CHECK(model.coordinates == EnvPoint{1, 10, 2});
+  const std::string text = model_to_json_text(model);
+  CHECK(text.find("\"environments\": {\"visibility\":[[\"hedge\",0],[\"truck\",1],[\"open\",2]],\"density\":[[\"sparse\",3],"
+                  "[\"busy\",10]],\"behavior\":[[\"cautious\",1],[\"normal\",2],[\"aggressive\",3]]}") != std::string::npos);
+  const auto back = model_from_json_text(text, "m.json");
+  CHECK(back.space == hedge_space());
+  CHECK(back.env == "truck-busy-normal");
+  CHECK(model_to_json_text(back) == text);
+  CHECK_THROWS_WITH_AS(ModelFile::learned(hedge_space(), "no-low-normal", m),
+                       "unknown environment 'no-low-normal': want VIS-DENSITY-BEHAVIOR with VIS hedge|truck|open, "
+                       "DENSITY sparse|busy, BEHAVIOR cautious|normal|aggressive (bad part 'no')",
+                       std::invalid_argument);
+  // The filter's target is named in the sources' space; the result records it.
+  const std::vector<ModelFile> sources{model, ModelFile::learned(hedge_space(), "hedge-sparse-cautious", m, 2.0)};
+  const auto f = experience_filter(sources, "open-busy-aggressive", {});
+  CHECK(f.model.space == hedge_space());
+  CHECK(f.model.coordinates == EnvPoint{2, 10, 3});
+  CHECK(model_from_json_text(model_to_json_text(f.model), "f.json").space == hedge_space());
+  CHECK_THROWS_WITH_AS(experience_filter(sources, "no-low-normal", {}),
+                       "unknown environment 'no-low-normal': want VIS-DENSITY-BEHAVIOR with VIS hedge|truck|open, "
+                       "DENSITY sparse|busy, BEHAVIOR cautious|normal|aggressive (bad part 'no')",
+                       std::invalid_argument);
+  // Sources of two worlds have no common coordinates.
+  const std::vector<ModelFile> mixed{model, small_learned()};
+  CHECK_THROWS_WITH_AS(experience_filter(mixed, "truck-busy-normal", {}),
+                       "experience filter: source 'no-low-normal' was learned in a world whose environments are "
+                       "visibility no|yes, density low|med|high, behavior cautious|normal|aggressive, but source "
+                       "'truck-busy-normal' in one whose are visibility hedge|truck|open, density sparse|busy, "
+                       "behavior cautious|normal|aggressive",
+                       std::invalid_argument);
+}
+
+TEST_CASE("model file: a bad environments record names its field") {
+  TransitionCounts m;
+  m.add(0, kGo, 1, 3);
+  const auto good = nlohmann::json::parse(model_to_json_text(ModelFile::learned(hedge_space(), "truck-busy-normal", m, 2.0)));
+  auto j = good;
+  j["environments"] = 3;
+  CHECK(parse_error(with(j)) == "m.json: environments: want an object {visibility, density, behavior}");
+  j = good;
+  j["environments"].erase("density");
+  CHECK(parse_error(with(j)) == "m.json: environments.density: missing");
+  j = good;
+  j["environments"]["weather"] = nlohmann::json::array();
+  CHECK(parse_error(with(j)) == "m.json: environments: unknown key 'weather'");
+  j = good;
+  j["environments"]["density"][1] = {"busy", 3};
+  CHECK(parse_error(with(j)) ==
+        "m.json: environments: density 'busy': coordinate 3 is another value's too (the filter could not tell them apart)");
+  j = good;
+  j["environments"]["visibility"][0] = {"hedge"};
+  CHECK(parse_error(with(j)) == "m.json: environments.visibility[0]: want 2 elements, got 1");
+  // A model of the hedge world read as if it were the paper's: its env is not there.
+  j = good;
+  j.erase("environments");
+  CHECK(parse_error(with(j)).find("m.json: env: unknown environment 'truck-busy-normal': want VIS-DENSITY-BEHAVIOR with "
+                                  "VIS no|yes") == 0);
+  // The coordinates must be the recorded space's.
+  j = good;
+  j["coordinates"] = {1, 15, 2};
+  CHECK(parse_error(with(j)) == "m.json: coordinates: [1,15,2] do not match env 'truck-busy-normal'");
+}

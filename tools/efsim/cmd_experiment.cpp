@@ -110,7 +110,7 @@ void run(const Opts& o) {
   ExperimentConfig config = load_experiment_config(config_path);
   if (!o.holdout.empty()) {
     if (o.holdout == "all") config.holdouts = config.training_envs;
-    else config.holdouts = {planner::parse_environment(o.holdout)};
+    else config.holdouts = {config.environments.parse(o.holdout)};
   }
   if (o.trials > 0) config.trials = o.trials;
   if (o.kernel == "fitted") config.kernel = KernelChoice::fitted;

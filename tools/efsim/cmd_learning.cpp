@@ -14,21 +14,36 @@
 #include "planner/kernel_fit.h"
 #include "planner/model_file.h"
 #include "planner/transition_counts.h"
+#include "agents/scenario.h"
 #include "tools/efsim/commands.h"
+#include "worlds/world_file.h"
 
 namespace efsim::cli {
 namespace {
 
 namespace pl = efsim::planner;
 
+// The environments of --world (its <environments>), or the paper's 18 (the
+// default world's) without it.
+pl::EnvironmentSpace world_space(const std::string& world) {
+  if (world.empty()) return pl::EnvironmentSpace::paper();
+  const auto scenario = worlds::load_world(world);
+  try {
+    return agents::environment_space(scenario);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(world + ": <environments>: " + e.what());
+  }
+}
+
 struct LearnArgs {
-  std::string histories, env, params, out;
+  std::string histories, env, params, out, world;
   double prior_count = 2000;
   std::string count = "belief";  // what a step counts (planner::CountSource); belief is consistent (README)
 };
 
 void run_learn(const LearnArgs& a) {
-  const std::string env = pl::environment_name(pl::parse_environment(a.env));
+  const pl::EnvironmentSpace space = world_space(a.world);
+  const std::string env = space.name(space.parse(a.env));
   const auto params = a.params.empty() ? pl::StopUncontrolledParams{} : pl::load_params_file(a.params);
   // The range the model file's reader accepts (issue 10: inf was written as null).
   if (!(a.prior_count > 0) || !(a.prior_count <= 1e12))
@@ -42,20 +57,19 @@ void run_learn(const LearnArgs& a) {
                              " hold no episodes (a file with only its first line?)");
   std::printf("environment %s: %zu episodes, %zu steps, %zu transitions counted (%zu distinct (s,a,s'))\n",
               env.c_str(), sum.episodes, sum.steps, sum.transitions, counts.size());
-  pl::save_model(a.out, pl::ModelFile::learned(env, counts, a.prior_count, params));
+  pl::save_model(a.out, pl::ModelFile::learned(space, env, counts, a.prior_count, params));
   std::printf("wrote learned model %s (prior_count %g)\n", a.out.c_str(), a.prior_count);
 }
 
 struct FilterArgs {
   std::vector<std::string> models;
-  std::string at, kernel = "gaussian", out;
+  std::string at, kernel = "gaussian", out, world;
   std::vector<double> lengthscale{1.0};
   double sigma = 1;
   bool fit = false, per_axis = false;
 };
 
 void run_filter(const FilterArgs& a) {
-  const std::string env = pl::environment_name(pl::parse_environment(a.at));
   pl::FilterOptions opt;
   opt.method = pl::parse_filter_method(a.kernel);
   opt.sigma = a.sigma;
@@ -68,11 +82,28 @@ void run_filter(const FilterArgs& a) {
   pl::refuse_directory(a.out);
   std::vector<pl::ModelFile> sources;
   for (const auto& m : a.models) sources.push_back(pl::load_model(m));
+  // The sources' environments are those of the world they were learned in;
+  // --world, when given, must be that world.
+  const pl::EnvironmentSpace& space = sources[0].space;
+  if (!a.world.empty()) {
+    const pl::EnvironmentSpace want = world_space(a.world);
+    for (std::size_t i = 0; i < sources.size(); ++i)
+      if (sources[i].space != want)
+        throw std::invalid_argument(a.models[i] + ": environments: learned in a world whose environments are " +
+                                    sources[i].space.describe() + ", not those of --world " + a.world + " (" +
+                                    want.describe() + ")");
+  }
+  for (std::size_t i = 1; i < sources.size(); ++i)
+    if (sources[i].space != space)
+      throw std::invalid_argument(a.models[i] + ": environments: learned in a world whose environments are " +
+                                  sources[i].space.describe() + ", but " + a.models[0] + " in one whose are " +
+                                  space.describe());
+  const std::string env = space.name(space.parse(a.at));
   if (a.fit) {
     pl::KernelFitOptions fo;
     fo.per_axis = a.per_axis;
     // Normalized as the filter at --at will be, so ℓ is in the filter's units.
-    const auto fit = pl::fit_lengthscale(sources, pl::coordinates(pl::parse_environment(a.at)), fo);
+    const auto fit = pl::fit_lengthscale(sources, space.coordinates(space.parse(a.at)), fo);
     std::printf("leave-one-environment-out log-likelihood over %zu models:\n", sources.size());
     std::printf("  %-12s %s\n", "lengthscale", "log-likelihood");
     for (const auto& [l, ll] : fit.curve) std::printf("  %-12.5g %.10g\n", l, ll);
@@ -121,6 +152,10 @@ void register_learning_commands(CLI::App& app) {
                     "in the history as RIVAL:OBS:STATE) or observation (the raw observation, SPEC §3)")
       ->capture_default_str()
       ->check(CLI::IsMember({"belief", "observation"}));
+  learn->add_option("--world", learn_args->world,
+                    "World file whose <environments> name --env (default: the paper's 18, those of the\n"
+                    "default world); a model of another world records its environments")
+      ->check(CLI::ExistingFile);
   learn->add_option("--out", learn_args->out, "Learned model file to write (JSON)")->required();
   learn->callback([learn_args] { run_learn(*learn_args); });
 
@@ -148,6 +183,10 @@ void register_learning_commands(CLI::App& app) {
   filter->add_flag("--fit", filter_args->fit,
                    "Fit the lengthscale (grid 0.05..10, 41 log-spaced points, then golden section) and use it");
   filter->add_flag("--per-axis", filter_args->per_axis, "With --fit: one lengthscale per axis (coordinate ascent)");
+  filter->add_option("--world", filter_args->world,
+                     "World file the sources must have been learned in (checked; --at is always named in the\n"
+                     "sources' environments)")
+      ->check(CLI::ExistingFile);
   filter->add_option("--out", filter_args->out, "Filtered model file to write (JSON)")->required();
   filter->callback([filter_args] { run_filter(*filter_args); });
 }

@@ -325,7 +325,7 @@ void register_world_commands(CLI::App& app) {
     auto* c = app.add_subcommand(
         "generate", "Run many episodes in parallel; write OUT/<env>.hist histories and OUT/metrics.csv");
     auto* world = c->add_option("--world", args->world, "World file (XML)")->capture_default_str();
-    c->add_option("--env", args->env, "Environment name, comma list, or 'all' (the 18)")->capture_default_str();
+    c->add_option("--env", args->env, "Environment name, comma list, or 'all' (every environment of the world: the shipped world's 18)")->capture_default_str();
     c->add_option("--seeds", args->seeds, "Seeds: A..B (inclusive) or A,B,C")->capture_default_str();
     c->add_option("--model", args->model, "Model file (JSON) for MODIA; default: the prior model");
     add_solver_option(c, args->solver);

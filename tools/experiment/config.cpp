@@ -2,6 +2,9 @@
 
 #include <tinyxml2.h>
 
+#include "agents/scenario.h"
+#include "worlds/world_file.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -71,17 +74,18 @@ class Element {
     const char* v = raw(name);
     return v ? trim(v) : def;
   }
-  std::vector<planner::Environment> envs(const char* name, std::vector<planner::Environment> def) const {
+  std::vector<planner::Environment> envs(const char* name, std::vector<planner::Environment> def,
+                                         const planner::EnvironmentSpace& space, const std::string& world) const {
     const char* v = raw(name);
     if (!v) return def;
-    if (trim(v) == "all") return planner::all_environments();
+    if (trim(v) == "all") return space.all();
     std::vector<planner::Environment> out;
     for (const auto& part : split(v, ',')) {
       planner::Environment env;
       try {
-        env = planner::parse_environment(part);
+        env = space.parse(part);
       } catch (const std::exception& e) {
-        fail(std::string("attribute '") + name + "': " + e.what());
+        fail(std::string("attribute '") + name + "': " + e.what() + (world.empty() ? "" : " in world " + world));
       }
       // A repeat would be trained/evaluated twice and could be picked twice as a source.
       if (std::find(out.begin(), out.end(), env) != out.end())
@@ -178,6 +182,12 @@ void check_world_file(const ExperimentConfig& c) {
                              (c.world_relative ? " (a relative path is relative to the config file)" : ""));
 }
 
+namespace {
+// `world` names the world file in messages ("" when the space was given).
+ExperimentConfig parse_with(const std::string& text, const std::filesystem::path& path,
+                            const planner::EnvironmentSpace& environments, const std::string& world);
+}  // namespace
+
 ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open the experiment config");
@@ -187,8 +197,45 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
 }
 
 ExperimentConfig parse_experiment_config(const std::string& text, const std::filesystem::path& path) {
+  // A first look for <world file>: its <environments> are the names the rest
+  // of the config may use. Everything else is checked by the full parse.
+  const std::string file = path.string();
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS && doc.RootElement() &&
+      std::string(doc.RootElement()->Name()) == "experiment") {
+    for (auto* e = doc.RootElement()->FirstChildElement("world"); e; e = nullptr) {
+      const char* w = e->Attribute("file");
+      if (!w || trim(w).empty()) break;
+      ExperimentConfig where;
+      where.world_file = path.parent_path() / trim(w);
+      where.world_origin = file + ":" + std::to_string(e->GetLineNum()) + ": <world>: attribute 'file'";
+      where.world_relative = std::filesystem::path(trim(w)).is_relative();
+      check_world_file(where);
+      const agents::Scenario world = worlds::load_world(where.world_file.string());
+      planner::EnvironmentSpace space;
+      try {
+        space = agents::environment_space(world);
+      } catch (const std::invalid_argument& ex) {
+        throw std::runtime_error(where.world_file.string() + ": <environments>: " + ex.what());
+      }
+      return parse_with(text, path, space, where.world_file.string());
+    }
+  }
+  return parse_experiment_config(text, path, planner::EnvironmentSpace::paper());
+}
+
+ExperimentConfig parse_experiment_config(const std::string& text, const std::filesystem::path& path,
+                                         const planner::EnvironmentSpace& environments) {
+  return parse_with(text, path, environments, "");
+}
+
+namespace {
+
+ExperimentConfig parse_with(const std::string& text, const std::filesystem::path& path,
+                            const planner::EnvironmentSpace& environments, const std::string& world) {
   const std::string file = path.string();
   ExperimentConfig c;
+  c.environments = environments;
   c.text = text;
   tinyxml2::XMLDocument doc;
   if (doc.Parse(c.text.data(), c.text.size()) != tinyxml2::XML_SUCCESS)
@@ -199,9 +246,14 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::fil
                              ": the root element must be <experiment>");
   const Element root_attributes(root, file, {"name"});  // validates them
   (void)root_attributes;
-  c.training_envs = planner::all_environments();
+  c.training_envs = environments.all();
   c.training_seeds = range(0, 100);
-  c.holdouts = {planner::parse_environment("no-low-normal")};
+  // The paper's holdout; a world without it must name its own (checked below).
+  try {
+    c.holdouts = {environments.parse("no-low-normal")};
+  } catch (const std::invalid_argument&) {
+    c.holdouts.clear();
+  }
   bool have_world = false, holdout_all = false;
   int training_line = 0, efforts_line = 0, holdout_line = 0;
   std::set<std::string> seen;
@@ -231,7 +283,7 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::fil
       c.exploration = el.number("exploration", c.exploration, 0, 1);
       c.prior_step_s = el.number("prior_step_s", c.prior_step_s, 0, 60);
       training_line = e->GetLineNum();
-      c.training_envs = el.envs("environments", c.training_envs);
+      c.training_envs = el.envs("environments", c.training_envs, environments, world);
       c.training_seeds = el.seeds("seeds", c.training_seeds);
       c.prior_count = el.number("prior_count", c.prior_count, 0, 1e12);
       // 0 passes the range but the posterior mean needs > 0 (it would fail only after training).
@@ -242,15 +294,19 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::fil
       // "all": every training environment in turn (resolved below, as
       // <training> may come later in the file).
       holdout_all = el.text("holdout", "") == "all";
-      if (!holdout_all) c.holdouts = el.envs("holdout", c.holdouts);
+      if (!holdout_all) c.holdouts = el.envs("holdout", c.holdouts, environments, world);
       if (const char* v = el.raw("efforts")) {
         efforts_line = e->GetLineNum();
         c.efforts.clear();
-        if (trim(v).empty()) el.fail("attribute 'efforts': empty list (want efforts in 1..17, e.g. \"1,4,17\")");
+        // At most every environment of the world but the holdout (the paper: 17).
+        const std::string most = std::to_string(std::max<std::size_t>(environments.size(), 2) - 1);
+        if (trim(v).empty())
+          el.fail("attribute 'efforts': empty list (want efforts in 1.." + most + ", e.g. \"" +
+                  (std::stoull(most) > 4 ? "1,4," : "1,") + most + "\")");
         for (const auto& part : split(v, ',')) {
           std::uint64_t x = 0;
-          if (!parse_u64(part, x) || x < 1 || x > 17)
-            el.fail("attribute 'efforts': '" + part + "' is not a training effort in 1..17");
+          if (!parse_u64(part, x) || x < 1 || x > std::stoull(most))
+            el.fail("attribute 'efforts': '" + part + "' is not a training effort in 1.." + most);
           // A repeat would evaluate the same cells twice and double their trial counts.
           if (std::find(c.efforts.begin(), c.efforts.end(), static_cast<int>(x)) != c.efforts.end())
             el.fail("attribute 'efforts': '" + part + "' given twice");
@@ -290,6 +346,11 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::fil
     }
   }
   if (holdout_all) c.holdouts = c.training_envs;
+  if (c.holdouts.empty())
+    throw std::runtime_error(file + ":" + std::to_string(root->GetLineNum()) +
+                             ": <evaluation>: attribute 'holdout': the default holdout no-low-normal is not an "
+                             "environment of " + (world.empty() ? std::string("the world") : "world " + world) +
+                             " (" + environments.describe() + "): name one");
   // Checked here, before any work (issue 10: these failed only after the
   // whole training stage, without a line).
   c.training_at =
@@ -303,5 +364,7 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::fil
                              ": <experiment> needs a <world file=\"...\"/>");
   return c;
 }
+
+}  // namespace
 
 }  // namespace efsim::experiment

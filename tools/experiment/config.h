@@ -23,7 +23,10 @@ struct ExperimentConfig {
   std::string world_origin;                      // "FILE:LINE: <world>: attribute 'file'", for messages
   bool world_relative = false;                   // the config gave a relative path
   std::string training_at;                       // "<training> at line N", for messages
-  std::vector<planner::Environment> training_envs;  // default all 18
+  // The world's environments (its <environments>): every environment below
+  // is a position in this space, and "all" means all of it.
+  planner::EnvironmentSpace environments = planner::EnvironmentSpace::paper();
+  std::vector<planner::Environment> training_envs;  // default all of `environments` (the paper: 18)
   std::vector<std::uint64_t> training_seeds;     // default 0..100
   double prior_count = 2000;
   // <training count>: what a history step counts as the rival's state
@@ -63,11 +66,16 @@ struct ExperimentConfig {
 };
 
 // Throws std::runtime_error "FILE:LINE: message" for malformed XML, unknown
-// elements/attributes and out-of-range values.
+// elements/attributes, out-of-range values and environments the world lacks.
+// The environment names are read in the world's space: the world file the
+// config names is loaded first (a missing or bad one is an error here).
 ExperimentConfig load_experiment_config(const std::filesystem::path& path);
 // The same from the config's text; `path` names it in messages and anchors
 // the relative world path.
 ExperimentConfig parse_experiment_config(const std::string& text, const std::filesystem::path& path);
+// The same with the environments given (the world file is not read).
+ExperimentConfig parse_experiment_config(const std::string& text, const std::filesystem::path& path,
+                                         const planner::EnvironmentSpace& environments);
 
 // Every holdout among the training environments, every effort at most the
 // training environments besides the holdout; throws std::runtime_error

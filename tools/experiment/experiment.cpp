@@ -188,7 +188,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
       if (e > others)
         throw std::invalid_argument("training effort " + std::to_string(e) + " needs " + std::to_string(e) +
                                     " training environments besides the holdout " +
-                                    planner::environment_name(h) + ", have " + std::to_string(others));
+                                    config.environments.name(h) + ", have " + std::to_string(others));
     }
 
   // --- Stage 1: training episodes on the prior model ------------------------
@@ -199,18 +199,18 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     StageTiming timing{"training", 0, 0, 0};
     std::vector<std::pair<Environment, std::string>> todo;  // (env, key)
     for (const auto& env : config.training_envs) {
-      const std::string name = planner::environment_name(env);
+      const std::string name = config.environments.name(env);
       const std::string key = content_hash(version + "\ntraining\n" + world_key + "\n" + name + "\n" +
                                            seeds_text(config.training_seeds) + explore_key);
       todo.emplace_back(env, key);
     }
     std::size_t to_run = 0;
     for (const auto& [env, key] : todo)
-      if (!fs::exists(cache / "training" / (planner::environment_name(env) + "-" + key + ".hist")))
+      if (!fs::exists(cache / "training" / (config.environments.name(env) + "-" + key + ".hist")))
         to_run += config.training_seeds.size();
     Progress progress(options.log, options.terminal, "training", to_run, "episodes");
     for (const auto& [env, key] : todo) {
-      const std::string name = planner::environment_name(env);
+      const std::string name = config.environments.name(env);
       const fs::path hist = cache / "training" / (name + "-" + key + ".hist");
       const fs::path metrics = cache / "training" / (name + "-" + key + ".csv");
       std::vector<planner::EpisodeHistory> histories;
@@ -239,7 +239,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
         if (planner::StateTuple::from_index(k.s).blocking)
           result.training_mix.blocking_yes += v;
       }
-      learned.emplace(name, ModelFile::learned(name, counts, config.prior_count, prior_params));
+      learned.emplace(name, ModelFile::learned(config.environments, name, counts, config.prior_count, prior_params));
     }
     progress.finish();
     timing.seconds = seconds_since(t0);
@@ -273,15 +273,15 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     std::vector<Job> jobs_list;
     std::string fits_csv = "holdout,effort,lengthscales,log_likelihood,skipped_entries\n";
     for (const auto& h : config.holdouts) {
-      const std::string hname = planner::environment_name(h);
+      const std::string hname = config.environments.name(h);
       std::vector<Environment> candidates;
       for (const auto& e : config.training_envs)
         if (!(e == h)) candidates.push_back(e);
       std::vector<Cell> cells;
       for (int e : config.efforts) {
-        const auto chosen = planner::farthest_environments(h, candidates, e);
+        const auto chosen = config.environments.farthest(h, candidates, e);
         std::vector<ModelFile> sources;
-        for (const auto& c : chosen) sources.push_back(learned.at(planner::environment_name(c)));
+        for (const auto& c : chosen) sources.push_back(learned.at(config.environments.name(c)));
         planner::FilterOptions ef;
         ef.sigma = config.sigma;
         ef.lengthscales = {config.lengthscale};
@@ -300,7 +300,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
           if (sources.size() >= 2) {
             planner::KernelFitOptions fo;
             fo.per_axis = config.per_axis_fit;
-            const auto fit = planner::fit_lengthscale(sources, planner::coordinates(h), fo);
+            const auto fit = planner::fit_lengthscale(sources, config.environments.coordinates(h), fo);
             fitted.lengthscales = fit.lengthscales;
             ls.clear();
             for (double l : fit.lengthscales) ls += (ls.empty() ? "" : " ") + format_double(l);
@@ -324,7 +324,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
                                     " needs it among the training environments");
       cells.push_back({kExplicitTraining, 0, own->second});
       // The prior with no data: its posterior mean is the prior T exactly.
-      cells.push_back({kPrior, 0, ModelFile::learned(hname, planner::TransitionCounts{}, config.prior_count, prior_params)});
+      cells.push_back({kPrior, 0, ModelFile::learned(config.environments, hname, planner::TransitionCounts{}, config.prior_count, prior_params)});
       fs::create_directories(options.out / "models" / hname);
       fs::create_directories(cache / "evaluation" / hname);
       remove_stale_temporaries(options.out / "models" / hname);
@@ -428,7 +428,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const EpisodeFn&
     std::string agree =
         "holdout,method,effort,agree_explicit,agree_prior,beliefs_visited,agree_explicit_visited,agree_prior_visited\n";
     for (const auto& h : config.holdouts) {
-      const std::string hname = planner::environment_name(h);
+      const std::string hname = config.environments.name(h);
       std::optional<std::size_t> ex, pr;
       for (std::size_t j = 0; j < n_jobs; ++j) {
         if (jobs_list[j].holdout != hname) continue;
