@@ -145,6 +145,8 @@ TEST_CASE("experiment: killed mid-way and resumed gives byte-identical trials.cs
 
 TEST_CASE("experiment: a bad config is refused with FILE:LINE: message and status 1") {
   TempDir dir;
+  // The world exists (a missing one is the first error: its environments name the rest).
+  write_text(dir / "w.xml", read_text(std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml"));
   write_text(dir / "bad.xml", "<experiment>\n<world file='w.xml'/>\n<evaluation trials='0'/>\n</experiment>\n");
   const auto r = run_efsim("experiment --config '" + (dir / "bad.xml").string() + "' --out '" + (dir / "o").string() + "'");
   CHECK(r.status == 1);
