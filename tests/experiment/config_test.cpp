@@ -151,6 +151,11 @@ TEST_CASE("config: the environments are the world's") {
                                                           "    <visibility name=\"open\"/>\n", ""));
   CHECK(error("<experiment>\n<world file='small.xml'/>\n<evaluation holdout='hedge-busy-normal' efforts='12'/>\n</experiment>") ==
         "c.xml:3: <evaluation>: attribute 'efforts': '12' is not a training effort in 1..11");
+  // No world: refused before any environment name is read.
+  CHECK(error("<experiment>\n<training environments='hedge-sparse-normal'/>\n</experiment>") ==
+        "c.xml:1: <experiment> needs a <world file=\"...\"/>");
+  CHECK(error("<experiment>\n<training environments='hedge-sparse-normal'/>\n<world/>\n</experiment>") ==
+        "c.xml:3: <world>: attribute 'file' is required");
   // A missing world is refused before anything else, with its line.
   CHECK(error("<experiment>\n<training environments='all'/>\n<world file='nowhere.xml'/>\n</experiment>") ==
         "c.xml:3: <world>: attribute 'file': no file '" + (dir / "nowhere.xml").string() +

@@ -284,7 +284,7 @@ void register_experiment_commands(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Parallel episodes; 0 = every core")->capture_default_str()->check(whole_number(0, " (0 = every core)"));
   cmd->add_option("--holdout", o->holdout,
                   "Override the held-out environment: VIS-DENSITY-BEHAVIOR, or 'all' for every training\n"
-                  "environment in turn (the 18 by default), each against the other training environments");
+                  "environment in turn (the world's environments: the 18 by default), each against the other training environments");
   cmd->add_option("--trials", o->trials, "Override the trials per cell (seeds first_seed..first_seed+N-1)")
       ->check(whole_number(1));
   cmd->add_option("--kernel", o->kernel,

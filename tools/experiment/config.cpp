@@ -201,27 +201,31 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::fil
   // of the config may use. Everything else is checked by the full parse.
   const std::string file = path.string();
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS && doc.RootElement() &&
-      std::string(doc.RootElement()->Name()) == "experiment") {
-    for (auto* e = doc.RootElement()->FirstChildElement("world"); e; e = nullptr) {
-      const char* w = e->Attribute("file");
-      if (!w || trim(w).empty()) break;
-      ExperimentConfig where;
-      where.world_file = path.parent_path() / trim(w);
-      where.world_origin = file + ":" + std::to_string(e->GetLineNum()) + ": <world>: attribute 'file'";
-      where.world_relative = std::filesystem::path(trim(w)).is_relative();
-      check_world_file(where);
-      const agents::Scenario world = worlds::load_world(where.world_file.string());
-      planner::EnvironmentSpace space;
-      try {
-        space = agents::environment_space(world);
-      } catch (const std::invalid_argument& ex) {
-        throw std::runtime_error(where.world_file.string() + ": <environments>: " + ex.what());
-      }
-      return parse_with(text, path, space, where.world_file.string());
-    }
+  // Malformed XML or a wrong root: the full parse reports it (no environment is read).
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS || !doc.RootElement() ||
+      std::string(doc.RootElement()->Name()) != "experiment")
+    return parse_with(text, path, planner::EnvironmentSpace::paper(), "");
+  const auto* root = doc.RootElement();
+  const tinyxml2::XMLElement* e = root->FirstChildElement("world");
+  if (!e)
+    throw std::runtime_error(file + ":" + std::to_string(root->GetLineNum()) +
+                             ": <experiment> needs a <world file=\"...\"/>");
+  const char* w = e->Attribute("file");
+  if (!w || trim(w).empty())
+    throw std::runtime_error(file + ":" + std::to_string(e->GetLineNum()) + ": <world>: attribute 'file' is required");
+  ExperimentConfig where;
+  where.world_file = path.parent_path() / trim(w);
+  where.world_origin = file + ":" + std::to_string(e->GetLineNum()) + ": <world>: attribute 'file'";
+  where.world_relative = std::filesystem::path(trim(w)).is_relative();
+  check_world_file(where);
+  const agents::Scenario world = worlds::load_world(where.world_file.string());
+  planner::EnvironmentSpace space;
+  try {
+    space = agents::environment_space(world);
+  } catch (const std::invalid_argument& ex) {
+    throw std::runtime_error(where.world_file.string() + ": <environments>: " + ex.what());
   }
-  return parse_experiment_config(text, path, planner::EnvironmentSpace::paper());
+  return parse_with(text, path, space, where.world_file.string());
 }
 
 ExperimentConfig parse_experiment_config(const std::string& text, const std::filesystem::path& path,
