@@ -15,6 +15,7 @@
 #include "agents/ego.h"
 #include "agents/exploration.h"
 #include "agents/random.h"
+#include "agents/route_conflicts.h"
 #include "agents/traffic.h"
 #include "planner/constant_policy.h"
 #include "sim/world.h"
@@ -25,15 +26,8 @@ namespace {
 
 // Arc length at which the route crosses the stop line segment.
 double stop_line_s(const sim::Polyline& route, sim::Vec2 a, sim::Vec2 b, const Scenario& sc) {
-  const auto& pts = route.points();
-  const auto& cum = route.cumulative();
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-    const sim::Vec2 p = pts[i], r = pts[i + 1] - pts[i], q = a, d = b - a;
-    const double den = r.cross(d);
-    if (std::abs(den) < 1e-12) continue;
-    const double t = (q - p).cross(d) / den, u = (q - p).cross(r) / den;
-    if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return cum[i] + t * r.norm();
-  }
+  const double s = segment_crossing_s(route, a, b);
+  if (s >= 0) return s;
   throw std::invalid_argument(sc.source + ": <ego> attribute 'route': ego route '" + sc.ego.route +
                               "' does not cross the <stop_line>");
 }
@@ -157,7 +151,7 @@ struct EpisodeStepper::State {
         ego(scenario.ego, scenario.modia.stop_hold_s, route,
             stop_line_s(route, scenario.stop_line_a, scenario.stop_line_b, scenario)),
         ego_id(world.add_vehicle(ego.footprint(), scenario.ego.height_m, sim::BodyRole::ego)),
-        traffic(scenario, e.behavior, e.density.vehicles, world),
+        traffic(scenario, e.behavior, e.density.vehicles, world, route_conflicts(scenario)),
         always_go(planner::always_go_policy()),
         // EgoPolicy is resolved here, once: the loop only ever asks a BeliefPolicy.
         modia(model, o.policy == EgoPolicy::always_go ? always_go : policy, modia_config(scenario)),
@@ -172,7 +166,8 @@ struct EpisodeStepper::State {
             << box.pose.p.x << ", " << box.pose.p.y << ") of visibility '" << env.visibility << "'";
         throw std::invalid_argument(msg.str());
       }
-    traffic.set_ego_path(route, sc.ego.length_m, sc.ego.width_m, ego.stop_line_s());
+    // The yield zones of the ego's path (from its stop line on) come with the
+    // world's route geometry (agents/route_conflicts.h), computed once.
     traffic.spawn_initial(rng, {ego_id, ego.footprint(), ego.speed()});
     perception.emplace(sc, world, traffic, ego, ego_id);
     conflicts.emplace(route, traffic.routes());

@@ -6,24 +6,6 @@
 
 namespace efsim::agents {
 
-JunctionSpan junction_span(const sim::Polyline& path, const sim::OrientedBox& junction, double length,
-                           double width) {
-  JunctionSpan span;
-  constexpr double step = 0.05;  // m: fine enough for labels, computed once per route
-  for (double s = 0; s <= path.length(); s += step) {
-    sim::OrientedBox b;
-    b.pose = path.pose_at(s);
-    b.length = length;
-    b.width = width;
-    if (sim::overlaps(b, junction)) {
-      if (!span.crosses) span.enter = s;
-      span.crosses = true;
-      span.exit = s;
-    }
-  }
-  return span;
-}
-
 planner::Position position_label(double s, double at_from, const JunctionSpan& span) {
   using planner::Position;
   if (!span.crosses) return s >= at_from ? Position::at : Position::before;
@@ -40,14 +22,43 @@ planner::Aggressiveness aggressiveness_label(double speed_mps, const PerceptionS
   return planner::Aggressiveness::normal;
 }
 
-sim::OrientedBox blocking_box(const sim::Pose2& c, double ego_length, double ego_speed,
-                              const PerceptionSettings& p) {
-  sim::OrientedBox b;
-  b.length = p.blocking_length_m + p.blocking_speed_gain_s * ego_speed;
-  b.width = p.blocking_width_m;
-  b.pose.yaw = c.yaw;
-  b.pose.p = c.p + c.forward() * (0.5 * ego_length + 0.5 * b.length);
-  return b;
+JunctionSpan ego_region(const RouteConflicts& c, double ego_length) {
+  JunctionSpan out;
+  if (!c.has_ego) return out;
+  bool any = false;
+  double enter = 0, exit = 0;
+  for (const auto& rc : c.with_ego) {
+    if (!rc.any) continue;
+    enter = any ? std::min(enter, rc.ego_enter) : rc.ego_enter;
+    exit = any ? std::max(exit, rc.ego_exit) : rc.ego_exit;
+    any = true;
+  }
+  if (!any) return c.ego_box;
+  // Inside is past the line: never before the front reaches it.
+  out.crosses = true;
+  out.enter = std::max(enter, c.ego_line_s - 0.5 * ego_length);
+  out.exit = c.ego_box.crosses ? std::max(exit, c.ego_box.exit) : exit;
+  out.exit = std::max(out.exit, out.enter);
+  return out;
+}
+
+JunctionSpan rival_region(const RouteConflicts& c, int route) {
+  JunctionSpan out = c.rival_box[route];
+  if (!c.has_ego) return out;
+  const RouteConflict& rc = c.with_ego[route];
+  if (!rc.any) return out;
+  if (!out.crosses) return {true, rc.rival_enter, rc.rival_exit};
+  out.enter = std::min(out.enter, rc.rival_enter);
+  out.exit = std::max(out.exit, rc.rival_exit);
+  return out;
+}
+
+bool blocking(const RouteConflict& c, double rival_s, double rival_speed, double ego_s, double go_speed_mps) {
+  if (!c.any || ego_s > c.ego_exit || rival_s > c.rival_exit) return false;
+  if (rival_s >= c.rival_enter) return true;  // occupies the conflict area
+  // Reaches it before the ego, going, has crossed it.
+  const double crossing_time = (c.ego_exit - ego_s) / go_speed_mps;
+  return c.rival_enter - rival_s <= rival_speed * crossing_time;
 }
 
 std::vector<sim::Vec2> sight_samples(const Scenario& sc) {
@@ -74,11 +85,12 @@ Perception::Perception(const Scenario& scenario, const sim::World& world, const 
       }()),
       samples_(sight_samples(scenario)) {
   const auto& g = scenario.ego;
-  ego_span_ = junction_span(ego.route(), scenario.junction, g.length_m, g.width_m);
+  conflicts_ = traffic.conflicts();
+  ego_span_ = ego_region(*conflicts_, g.length_m);
   ego_at_from_ = ego.stop_line_s() - 0.5 * g.length_m - p_->ego_at_distance_m;
-  for (const auto& r : traffic.routes())
-    rival_spans_.push_back(
-        junction_span(r, scenario.junction, scenario.traffic.rival_length_m, scenario.traffic.rival_width_m));
+  go_speed_mps_ = g.go_speed_kmh / 3.6;
+  for (std::size_t i = 0; i < traffic.routes().size(); ++i)
+    rival_spans_.push_back(rival_region(*conflicts_, static_cast<int>(i)));
 }
 
 planner::Position Perception::ego_position(const Ego& ego) const {
@@ -101,7 +113,6 @@ Percept Perception::sense(const Ego& ego, Rng& rng, bool want_rays) const {
   out.visibility = vis.fraction;
   out.clear_line_of_sight = vis.fraction > p_->visibility_threshold;
   out.ego_position = ego_position(ego);
-  const sim::OrientedBox block = blocking_box(ego.center(), ego.settings().length_m, ego.speed(), *p_);
   for (const auto& r : traffic_->rivals()) {  // ascending id: rivals are appended as they spawn
     const double dist = (r.box.pose.p - out.eye.p).norm();
     if (dist > p_->sensor_range_m) continue;
@@ -114,12 +125,11 @@ Percept Perception::sense(const Ego& ego, Rng& rng, bool want_rays) const {
     pr.measured_speed = std::max(0.0, r.speed + gaussian(rng, p_->speed_noise_mps));
     // Progress along its own path, shifted by the noise's along-path part.
     const double s_meas = r.s + noise.dot(r.box.pose.forward());
-    sim::OrientedBox measured = r.box;
-    measured.pose.p = pr.measured_position;
     pr.tuple.ego = out.ego_position;
     pr.tuple.rival = position_label(s_meas, rival_spans_[r.route].enter - p_->at_distance_m,
                                     rival_spans_[r.route]);
-    pr.tuple.blocking = sim::overlaps(measured, block);
+    pr.tuple.blocking = conflicts_->has_ego && blocking(conflicts_->with_ego[r.route], s_meas, pr.measured_speed,
+                                                        ego.center_s(), go_speed_mps_);
     pr.tuple.aggressiveness = aggressiveness_label(pr.measured_speed, *p_);
     pr.tuple.clear_line_of_sight = out.clear_line_of_sight;
     pr.observation = pr.tuple.index();

@@ -6,6 +6,7 @@
 // (worlds/README.md); the shipped worlds/t_intersection.xml spells them all.
 #pragma once
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -85,12 +86,11 @@ struct TrafficSettings {
   double stop_window_m = 2.0;      // ... with its front at most this far before its stop line has stopped there
 };
 
+// Position labels and blocking follow from the route geometry
+// (agents/perception.h, worlds/README.md "Perception labels").
 struct PerceptionSettings {
-  double at_distance_m = 10.0;       // rival: "at" within this distance before the junction box
+  double at_distance_m = 10.0;       // rival: "at" within this distance before its junction region
   double ego_at_distance_m = 1.5;    // ego: "at" when its front is within this of the stop line (or past it)
-  double blocking_width_m = 2.0;     // blocking box in front of the ego: width
-  double blocking_length_m = 5.0;    //   length = this + blocking_speed_gain_s * ego speed
-  double blocking_speed_gain_s = 1.0;
   double cautious_max_kmh = 15;      // measured speed <= this: cautious
   double aggressive_min_kmh = 30;    // measured speed >= this: aggressive
   double visibility_threshold = 0.4; // clr_line_of_sight = yes when visibility > this
@@ -149,6 +149,8 @@ void check_solver_name(const std::string& name);
 // a whole multiple of dt_s (within 1e-9 s).
 int decision_steps(const EpisodeSettings& episode, const ModiaSettings& modia);
 
+struct RouteConflicts;  // agents/route_conflicts.h
+
 struct Scenario {
   std::string name;
   std::string source;              // the file it came from
@@ -166,6 +168,10 @@ struct Scenario {
   EgoSettings ego;
   EpisodeSettings episode;
   ModiaSettings modia;
+  // Where the routes meet, computed once from the geometry above when the
+  // world is loaded (agents/route_conflicts.h); null for a hand-made
+  // scenario, and ignored when it no longer matches it (route_conflicts()).
+  std::shared_ptr<const RouteConflicts> conflicts;
 
   const RouteDesc& ego_route() const;  // throws std::invalid_argument if ego.route is unknown
 };

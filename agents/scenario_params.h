@@ -47,11 +47,8 @@ inline constexpr Param<TrafficSettings> kTrafficParams[] = {
 
 // <perception>
 inline constexpr Param<PerceptionSettings> kPerceptionParams[] = {
-    {"at_distance_m", &PerceptionSettings::at_distance_m, 0, 1000, "m", "rival \"at\" within this distance before the junction box"},
+    {"at_distance_m", &PerceptionSettings::at_distance_m, 0, 1000, "m", "rival \"at\" within this distance before its junction region (its conflict area with the ego route and the junction box)"},
     {"ego_at_distance_m", &PerceptionSettings::ego_at_distance_m, 0, 100, "m", "ego \"at\" when its front is within this of the stop line (or past it)"},
-    {"blocking_width_m", &PerceptionSettings::blocking_width_m, 0, 100, "m", "blocking box in front of the ego: width", Lower::open},
-    {"blocking_length_m", &PerceptionSettings::blocking_length_m, 0, 100, "m", "blocking box: length = this + blocking_speed_gain_s × ego speed", Lower::open},
-    {"blocking_speed_gain_s", &PerceptionSettings::blocking_speed_gain_s, 0, 60, "s", "blocking box growth with the ego's speed"},
     {"cautious_max_kmh", &PerceptionSettings::cautious_max_kmh, 0, 300, "km/h", "measured speed <= this: cautious"},
     {"aggressive_min_kmh", &PerceptionSettings::aggressive_min_kmh, 0, 300, "km/h", "measured speed >= this: aggressive (>= cautious_max_kmh)"},
     {"visibility_threshold", &PerceptionSettings::visibility_threshold, 0, 1, "", "clr_line_of_sight = yes when the visible fraction is above this"},

@@ -1,8 +1,6 @@
 // Rival traffic (see traffic.h).
 #include "agents/traffic.h"
 
-#include "agents/perception.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,8 +16,14 @@ double half_extent(const sim::OrientedBox& b, sim::Vec2 n) {
 
 }  // namespace
 
-Traffic::Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int count, sim::World& world)
-    : scenario_(&scenario), behavior_(behavior), count_(count), world_(&world), rules_(scenario, {}, {}) {
+Traffic::Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int count, sim::World& world,
+                 std::shared_ptr<const RouteConflicts> conflicts)
+    : scenario_(&scenario),
+      geometry_(conflicts ? std::move(conflicts) : route_conflicts(scenario)),
+      behavior_(behavior),
+      count_(count),
+      world_(&world),
+      rules_(scenario, *geometry_) {
   make_driver_model(behavior);  // an unknown model fails here, not at the first spawn
   for (const auto& r : scenario.rival_routes) {
     routes_.emplace_back(r.points);
@@ -28,7 +32,7 @@ Traffic::Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int c
   }
   for (auto role : {sim::BodyRole::parked_car, sim::BodyRole::building})
     for (int id : world.ids(role)) occluders_.emplace_back(id, world.box(id));
-  rules_ = TrafficRules(scenario, routes_, route_width_);
+  conflicts_ = geometry_->yield;
 }
 
 sim::OrientedBox Traffic::box_at(int route, double s) const {
@@ -39,47 +43,8 @@ sim::OrientedBox Traffic::box_at(int route, double s) const {
   return b;
 }
 
-bool Traffic::in_corridor(int route, const sim::OrientedBox& box) const {
-  const auto& path = routes_[route];
-  const double s_o = path.project(box.pose.p);
-  const sim::Pose2 q = path.pose_at(s_o);
-  const sim::Vec2 off = box.pose.p - q.p;
-  if (std::abs(off.dot(q.forward())) > 0.5 * box.length + 0.5 * box.width) return false;
-  return std::abs(off.dot(q.left())) <= 0.5 * route_width_[route] + half_extent(box, q.left());
-}
-
 void Traffic::set_ego_path(const sim::Polyline& route, double length, double width, double from_s) {
-  constexpr double step = 0.1;  // m: computed once per episode
-  const double cos_along = std::cos(scenario_->ego.follow_heading_deg * 3.14159265358979 / 180.0);
-  conflicts_.assign(routes_.size(), {});
-  for (std::size_t i = 0; i < routes_.size(); ++i) {
-    Conflict& c = conflicts_[i];
-    const auto& path = routes_[i];
-    for (double s = std::max(0.0, from_s); s <= route.length(); s += step) {
-      sim::OrientedBox b;
-      b.pose = route.pose_at(s);
-      b.length = length;
-      b.width = width;
-      const bool in = in_corridor(static_cast<int>(i), b);
-      if (!in && !c.any) continue;
-      const double s_o = path.project(b.pose.p);
-      const sim::Pose2 q = path.pose_at(s_o);
-      // Left the corridor, or driving along it: cleared (car following from here).
-      if (!in || (c.any && std::cos(b.pose.yaw - q.yaw) >= cos_along)) {
-        c.ego_out = s;
-        break;
-      }
-      const double near = s_o - half_extent(b, q.forward());
-      c.rival_s = c.any ? std::min(c.rival_s, near) : near;
-      c.any = true;
-      c.ego_out = route.length();
-    }
-    // Give way before entering the junction box, never inside it (where a
-    // waiting rival would stand in front of the ego).
-    const JunctionSpan span = junction_span(path, scenario_->junction, scenario_->traffic.rival_length_m,
-                                            scenario_->traffic.rival_width_m);
-    if (c.any && span.crosses) c.rival_s = std::min(c.rival_s, span.enter + 0.5 * scenario_->traffic.rival_length_m);
-  }
+  conflicts_ = yield_zones(*scenario_, routes_, route_width_, route, length, width, from_s);
 }
 
 std::pair<double, double> Traffic::conflict_zone(int route) const {

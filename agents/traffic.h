@@ -16,6 +16,7 @@
 #include "agents/driver_model.h"
 #include "agents/traffic_rules.h"
 #include "agents/random.h"
+#include "agents/route_conflicts.h"
 #include "agents/scenario.h"
 #include "sim/geometry.h"
 #include "sim/world.h"
@@ -50,8 +51,12 @@ struct Obstacle {
 
 class Traffic {
  public:
-  // `world` must outlive the Traffic; count rivals of `behavior`.
-  Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int count, sim::World& world);
+  // `world` must outlive the Traffic; count rivals of `behavior`. The route
+  // geometry is `conflicts` (null: the scenario's, agents/route_conflicts.h
+  // route_conflicts); its yield zones are set_ego_path's for the scenario's
+  // ego route from its stop line on.
+  Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int count, sim::World& world,
+          std::shared_ptr<const RouteConflicts> conflicts = nullptr);
 
   // The ego's route (centre line) and footprint size, from `from_s` on
   // (past the stop line): for every rival route, the stretch of that
@@ -62,6 +67,7 @@ class Traffic {
   // the junction box), if it can still stop before it
   // with max_braking_mps2; else it carries on (and reacts to the ego's
   // footprint only once it is in its corridor).
+  // (Tests and hand-made scenes; an episode uses the precomputed zones.)
   void set_ego_path(const sim::Polyline& route, double length, double width, double from_s);
 
   // Places up to `count` rivals at random free spots (free of `ego` and the
@@ -78,6 +84,8 @@ class Traffic {
   std::pair<double, double> conflict_zone(int route) const;
   const std::vector<sim::Polyline>& routes() const { return routes_; }
   const TrafficRules& rules() const { return rules_; }
+  // Where the routes meet (computed once per world; shared with Perception).
+  const std::shared_ptr<const RouteConflicts>& conflicts() const { return geometry_; }
   // Ids of the parked cars and buildings in the world, with their boxes
   // (rivals brake for those in their corridor).
   const std::vector<std::pair<int, sim::OrientedBox>>& occluders() const { return occluders_; }
@@ -92,19 +100,14 @@ class Traffic {
 
  private:
   sim::OrientedBox box_at(int route, double s) const;
-  bool in_corridor(int route, const sim::OrientedBox& box) const;
   // Where the ego's swept path meets a rival route's corridor.
-  struct Conflict {
-    bool any = false;
-    double ego_out = 0;     // ego centre arc length from which it has cleared the corridor
-                            // (left it, or runs along it: then car following takes over)
-    double rival_s = 0;     // arc length on the rival route of the swept footprints' nearest edge
-  };
+  using Conflict = YieldZone;
   std::vector<Conflict> conflicts_;
   int pick_route(Rng& rng) const;
   bool spot_free(const sim::OrientedBox& box, const Obstacle& ego, double clearance) const;
 
   const Scenario* scenario_;
+  std::shared_ptr<const RouteConflicts> geometry_;
   BehaviorPreset behavior_;
   int count_;
   sim::World* world_;

@@ -5,68 +5,19 @@
 #include <cmath>
 #include <numbers>
 
-#include "agents/perception.h"
 #include "agents/traffic.h"
 
 namespace efsim::agents {
-namespace {
-
-// Whether a box at `p` of the given size lies in the corridor of `path`
-// (half width `half_w`), with its projection on the path.
-bool in_band(const sim::Polyline& path, double half_w, const sim::OrientedBox& box, double& s_out) {
-  const double s = path.project(box.pose.p);
-  const sim::Pose2 q = path.pose_at(s);
-  const sim::Vec2 off = box.pose.p - q.p, f = box.pose.forward(), l = box.pose.left();
-  const sim::Vec2 n = q.left();
-  const double half = std::abs(0.5 * box.length * f.dot(n)) + std::abs(0.5 * box.width * l.dot(n));
-  s_out = s;
-  if (std::abs(off.dot(q.forward())) > 0.5 * box.length + 0.5 * box.width) return false;
-  return std::abs(off.dot(n)) <= half_w + half;
-}
-
-}  // namespace
-
-TrafficRules::TrafficRules(const Scenario& sc, const std::vector<sim::Polyline>& routes,
-                           const std::vector<double>& widths)
-    : scenario_(&sc) {
-  const double len = sc.traffic.rival_length_m, wid = sc.traffic.rival_width_m;
-  for (std::size_t i = 0; i < routes.size(); ++i) {
+TrafficRules::TrafficRules(const Scenario& sc, const RouteConflicts& conflicts)
+    : scenario_(&sc), conflict_(&conflicts.rivals) {
+  for (std::size_t i = 0; i < sc.rival_routes.size(); ++i) {
     RouteInfo r;
     r.rule = sc.rival_routes[i].rule;
     r.stop_s = sc.rival_routes[i].stop_s;
-    const JunctionSpan js = junction_span(routes[i], sc.junction, len, wid);
-    r.span.crosses = js.crosses;
-    r.span.enter = js.enter;
-    r.span.exit = js.exit;
+    r.span = conflicts.rival_box[i];
     any_ = any_ || r.rule != RouteRule::priority;
     info_.push_back(r);
   }
-  conflict_.assign(routes.size(), std::vector<char>(routes.size(), 0));
-  if (!any_) return;  // only rule-bound routes ask (and the paper's world pays nothing)
-  constexpr double step = 0.5;  // m: once per episode
-  for (std::size_t a = 0; a < routes.size(); ++a) {
-    const auto& sa = info_[a].span;
-    if (!sa.crosses) continue;
-    for (std::size_t b = 0; b < routes.size(); ++b) {
-      const auto& sb = info_[b].span;
-      if (a == b || !sb.crosses) continue;
-      // Entering from the same lane: they follow each other (car following), no right of way.
-      const sim::Pose2 pa = routes[a].pose_at(sa.enter), pb = routes[b].pose_at(sb.enter);
-      if ((pa.p - pb.p).norm() < 0.5 * std::min(widths[a], widths[b]) && std::cos(pa.yaw - pb.yaw) > 0.9) continue;
-      for (double s = sa.enter; s <= sa.exit && !conflict_[a][b]; s += step) {
-        sim::OrientedBox box;
-        box.pose = routes[a].pose_at(s);
-        box.length = len;
-        box.width = wid;
-        double sb_s = 0;
-        if (in_band(routes[b], 0.5 * widths[b], box, sb_s) && sb_s >= sb.enter && sb_s <= sb.exit) conflict_[a][b] = 1;
-      }
-    }
-  }
-  // Symmetric: if one sweeps through the other, both must give way by rule.
-  for (std::size_t a = 0; a < routes.size(); ++a)
-    for (std::size_t b = 0; b < routes.size(); ++b)
-      if (conflict_[a][b]) conflict_[b][a] = 1;
 }
 
 RuleState TrafficRules::spawn_state(int route, double s) const {
@@ -88,7 +39,7 @@ bool TrafficRules::clear(std::size_t i, const std::vector<Rival>& rivals, const 
   const Rival& me = rivals[i];
   for (std::size_t j = 0; j < rivals.size(); ++j) {
     const Rival& v = rivals[j];
-    if (j == i || !conflict_[me.route][v.route]) continue;
+    if (j == i || !(*conflict_)[me.route][v.route]) continue;
     const RouteInfo& rv = info_[v.route];
     const auto& sp = rv.span;
     if (v.s > sp.exit) continue;  // through the box already

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "agents/driver_model.h"
+#include "agents/route_conflicts.h"
 #include "agents/scenario.h"
 #include "sim/geometry.h"
 
@@ -51,12 +52,14 @@ struct RuleState {
 
 class TrafficRules {
  public:
-  TrafficRules(const Scenario& scenario, const std::vector<sim::Polyline>& routes, const std::vector<double>& widths);
+  // The junction spans and route conflicts come from `conflicts` (computed
+  // once per world, agents/route_conflicts.h); both must outlive the rules.
+  TrafficRules(const Scenario& scenario, const RouteConflicts& conflicts);
 
   bool any() const { return any_; }  // some route is stop or yield
   RouteRule rule(int route) const { return info_[route].rule; }
   // Whether rivals on routes a and b must give way to each other at the junction.
-  bool conflicting(int a, int b) const { return conflict_[a][b] != 0; }
+  bool conflicting(int a, int b) const { return (*conflict_)[a][b] != 0; }
 
   // State of a rival placed with its centre at s on `route`.
   RuleState spawn_state(int route, double s) const;
@@ -79,14 +82,13 @@ class TrafficRules {
   struct RouteInfo {
     RouteRule rule = RouteRule::priority;
     double stop_s = -1;
-    // Where the route's footprint meets the junction box (agents/perception.h junction_span).
-    struct { bool crosses = false; double enter = 0, exit = 0; } span;
+    JunctionSpan span;  // where the route's footprint meets the junction box
   };
   bool clear(std::size_t i, const std::vector<Rival>& rivals, const BehaviorPreset& b) const;
 
   const Scenario* scenario_;
   std::vector<RouteInfo> info_;
-  std::vector<std::vector<char>> conflict_;
+  const std::vector<std::vector<char>>* conflict_;
   bool any_ = false;
 };
 

@@ -119,7 +119,7 @@
         <behavior name="aggressive" speed_min_kmh="80" speed_max_kmh="90" headway_s="0.8" min_gap_m="1.0" accel_mps2="3.0" comfortable_braking_mps2="3.0" max_braking_mps2="9.0" reaction_delay_s="1.0" accel_exponent="4"/>
     </environments>
     <traffic rival_length_m="4.5" rival_width_m="1.8" rival_height_m="1.5" spawn_clearance_m="3" spawn_attempts="200" lookahead_m="80" yield_ego_speed_mps="0"/>
-    <perception at_distance_m="10" ego_at_distance_m="1.5" blocking_width_m="2" blocking_length_m="5" blocking_speed_gain_s="1" cautious_max_kmh="15" aggressive_min_kmh="30" visibility_threshold="0.4" sensor_range_m="50" sample_spacing_m="2" sample_range_m="50" eye_forward_m="0.3" eye_left_m="0.4" eye_height_m="1.2" position_noise_m="0.3" speed_noise_mps="0.5"/>
+    <perception at_distance_m="10" ego_at_distance_m="1.5" cautious_max_kmh="15" aggressive_min_kmh="30" visibility_threshold="0.4" sensor_range_m="50" sample_spacing_m="2" sample_range_m="50" eye_forward_m="0.3" eye_left_m="0.4" eye_height_m="1.2" position_noise_m="0.3" speed_noise_mps="0.5"/>
     <ego route="ego" start_before_line_m="10" start_speed_kmh="0" go_speed_kmh="25" creep_speed_kmh="5" approach_braking_mps2="2.5" speed_gain="2" stopped_speed_mps="0.05" stop_line_window_m="1" length_m="4.5" width_m="1.8" height_m="1.5" wheelbase_m="2.7" max_steer_rad="0.6" max_steer_rate="1" max_accel_mps2="2.5" max_braking_mps2="8" lookahead_base_m="3" lookahead_gain_s="0.5" follow_headway_s="1.5" follow_min_gap_m="2.5" follow_braking_mps2="3" follow_heading_deg="35"/>
     <episode dt_s="0.05" max_time_s="30" deadlock_speed_mps="0.1" deadlock_time_s="10" goal_radius_m="4"/>
     <modia drop_after_unseen_s="1.0" stop_hold_s="1.5" decision_period_s="0"/>

@@ -8,6 +8,7 @@
 #include <tinyxml2.h>
 
 #include "agents/driver_model.h"
+#include "agents/route_conflicts.h"
 
 #include <algorithm>
 #include <cmath>
@@ -441,6 +442,8 @@ void read_world(Elem& root, const std::string& file, Scenario& sc) {
     throw std::runtime_error(file + ":" + std::to_string(modia_line) + ": " + ex.what());
   }
   check_world_sanity(sc, lines);
+  // Where the routes meet: computed once here, shared by every episode.
+  sc.conflicts = agents::compute_route_conflicts(sc);
 }
 
 }  // namespace

@@ -87,8 +87,8 @@
            spawn_clearance_m="3" spawn_attempts="200" lookahead_m="80"
            yield_ego_speed_mps="0"/>
 
-  <perception at_distance_m="10" ego_at_distance_m="1.5" blocking_width_m="2" blocking_length_m="5"
-              blocking_speed_gain_s="1" cautious_max_kmh="15" aggressive_min_kmh="30"
+  <perception at_distance_m="10" ego_at_distance_m="1.5"
+              cautious_max_kmh="15" aggressive_min_kmh="30"
               visibility_threshold="0.4" sensor_range_m="50" sample_spacing_m="2" sample_range_m="50"
               eye_forward_m="0.3" eye_left_m="0.4" eye_height_m="1.2"
               position_noise_m="0.3" speed_noise_mps="0.5"/>
