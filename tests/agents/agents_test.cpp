@@ -30,10 +30,16 @@ TEST_CASE("position labels and aggressiveness thresholds") {
   CHECK(agents::aggressiveness_label(15 / 3.6, p) == planner::Aggressiveness::cautious);
   CHECK(agents::aggressiveness_label(20 / 3.6, p) == planner::Aggressiveness::normal);
   CHECK(agents::aggressiveness_label(30 / 3.6, p) == planner::Aggressiveness::aggressive);
-  // Blocking box: 2 m wide, 5 + v long, starting at the ego's front bumper.
-  const auto box = agents::blocking_box({{0, 0}, 0}, 4.5, 3.0, p);
-  CHECK(box.length == doctest::Approx(8));
-  CHECK(box.pose.p.x == doctest::Approx(2.25 + 4));
+  // Blocking: a conflict area from rival s 40 to 50, ego s 10 to 20; ego at
+  // s 6, going 5 m/s: crossing time (20 - 6) / 5 = 2.8 s.
+  const agents::RouteConflict c{true, 10, 20, 40, 50};
+  CHECK(agents::blocking(c, 45, 0, 6, 5));           // occupies it
+  CHECK(agents::blocking(c, 30, 3.6, 6, 5));         // 10 m away at 3.6 m/s: there in 2.78 s < 2.8 s
+  CHECK_FALSE(agents::blocking(c, 30, 3.5, 6, 5));   // 2.86 s: the ego is through first
+  CHECK_FALSE(agents::blocking(c, 30, 0, 6, 5));     // waits before it
+  CHECK_FALSE(agents::blocking(c, 51, 0, 6, 5));     // past it
+  CHECK_FALSE(agents::blocking(c, 45, 0, 21, 5));    // the ego has crossed it
+  CHECK_FALSE(agents::blocking({}, 45, 0, 6, 5));    // the routes never cross
 }
 
 TEST_CASE("seed ranges") {

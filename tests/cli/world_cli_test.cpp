@@ -70,3 +70,16 @@ TEST_CASE("bad input: seed range, environment, world file -> exit 1 with one lin
   CHECK(run_efsim("run --world '" + (d / "mal.xml").string() + "' --out '" + d.path.string() + "'").status == 1);
   CHECK(run_efsim("run " + kW + " --policy sometimes --out '" + d.path.string() + "'").status == 1);
 }
+
+TEST_CASE("bad input: a world with the old blocking box attribute -> exit 1, nothing written") {
+  TempDir d;
+  std::string xml = read_text(std::string(EFSIM_SOURCE_DIR) + "/worlds/t_intersection.xml");
+  const std::string from = "ego_at_distance_m=\"1.5\"";
+  xml.replace(xml.find(from), from.size(), from + " blocking_length_m=\"5\"");
+  write_text(d / "old.xml", xml);
+  const auto r = run_efsim("run --world '" + (d / "old.xml").string() + "' --env no-low-normal --out '" +
+                           (d / "ep").string() + "'");
+  CHECK(r.status == 1);
+  CHECK(r.err == "efsim: " + (d / "old.xml").string() + ":90: unknown attribute 'blocking_length_m' on <perception>\n");
+  CHECK_FALSE(std::filesystem::exists(d / "ep"));
+}

@@ -92,3 +92,12 @@ TEST_CASE("world names: a case typo in an occluder visibility is an error") {
 TEST_CASE("world traffic: radius_m is gone (it was never used)") {
   CHECK(err("<traffic ", "<traffic radius_m=\"100\" ") == "w.xml:86: unknown attribute 'radius_m' on <traffic>");
 }
+
+TEST_CASE("world perception: the blocking box attributes are gone (blocking follows the route conflict areas)") {
+  CHECK(err("ego_at_distance_m=\"1.5\"", "ego_at_distance_m=\"1.5\" blocking_width_m=\"2\"") ==
+        "w.xml:90: unknown attribute 'blocking_width_m' on <perception>");
+  CHECK(err("ego_at_distance_m=\"1.5\"", "ego_at_distance_m=\"1.5\" blocking_length_m=\"5\"") ==
+        "w.xml:90: unknown attribute 'blocking_length_m' on <perception>");
+  CHECK(err("ego_at_distance_m=\"1.5\"", "ego_at_distance_m=\"1.5\" blocking_speed_gain_s=\"1\"") ==
+        "w.xml:90: unknown attribute 'blocking_speed_gain_s' on <perception>");
+}
