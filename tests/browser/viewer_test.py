@@ -1,6 +1,6 @@
 """Browser test of `efsim view` (CTest, /usr/bin/python3; exits 77 without Chromium).
 
-Writes the trace of no-med-normal seed 8 (the README's walk-through: the ego
+Writes the trace of no-low-aggressive seed 8 (an episode in which the ego
 collides) and its viewer page, opens the page offline in headless Chromium and
 checks: nothing but the page itself is requested, nothing fails or logs an
 error; scrubbing to a time shows exactly what `efsim explain --t` prints for
@@ -39,12 +39,12 @@ def check(cond, what):
 
 trace = os.path.join(work, "ep8.jsonl")
 page_path = os.path.join(work, "ep8.html")
-run("trace", "--world", world, "--env", "no-med-normal", "--seed", "8", "--out", trace)
+run("trace", "--world", world, "--env", "no-low-aggressive", "--seed", "8", "--out", trace)
 run("view", "--trace", trace, "--out", page_path)
 with open(trace) as f:
     lines = [json.loads(line) for line in f if line.strip()]
 header, steps = lines[0], lines[1:]
-check(header["outcome"] == "collision", "no-med-normal seed 8 should end in a collision, got " + header["outcome"])
+check(header["outcome"] == "collision", "no-low-aggressive seed 8 should end in a collision, got " + header["outcome"])
 
 # The moment to look at: the last step a DC decided (the decision that led
 # into the collision), and that DC's rival.

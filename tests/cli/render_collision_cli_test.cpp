@@ -99,17 +99,17 @@ TEST_CASE("frames carry the time of the world they show, and the last names the 
   CHECK(c[1].rfind("t = 6.90 s", 0) == 0);
   CHECK(c[1].find("COLLISION") != std::string::npos);
   // A goal: asked for its last step, that frame names it.
-  c = captions_of("no-med-normal", 3, "modia", {1.0, 11.2}, &end);
-  CHECK(end == doctest::Approx(11.2));
+  c = captions_of("no-med-normal", 3, "modia", {1.0, 15.2}, &end);
+  CHECK(end == doctest::Approx(15.2));
   REQUIRE(c.size() == 2);
   char goal[64];
   std::snprintf(goal, sizeof goal, "outcome: goal at %.2f s", end);
   CHECK(c[1].find(goal) != std::string::npos);
   CHECK(c[0].find("outcome") == std::string::npos);
-  // Every 5 s: 0.05, 5.00, 10.00 and the last step, which names the outcome.
+  // Every 5 s: 0.05, 5.00, 10.00, 15.00 and the last step, which names the outcome.
   c = captions_of("no-med-normal", 3, "modia", {}, &end, 5.0);
-  REQUIRE(c.size() == 4);
+  REQUIRE(c.size() == 5);
   CHECK(c[1].rfind("t = 5.00 s", 0) == 0);
-  CHECK(c[3].find(goal) != std::string::npos);
+  CHECK(c[4].find(goal) != std::string::npos);
   CHECK(efsim::experiment::episode_outcome_text(efsim::agents::EpisodeResult{}) == "outcome: timeout at 0.00 s");
 }

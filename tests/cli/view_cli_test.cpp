@@ -16,10 +16,10 @@ std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 TEST_CASE("view: an episode run here and its trace give the same page, and two traces compare") {
   TempDir d;
-  const auto direct = run_efsim("view --world " + world() + " --env no-med-normal --seed 8 --out " + q(d / "a.html"));
+  const auto direct = run_efsim("view --world " + world() + " --env no-low-aggressive --seed 8 --out " + q(d / "a.html"));
   REQUIRE_MESSAGE(direct.status == 0, direct.err);
-  CHECK(direct.out.rfind((d / "a.html").string() + ": 1 run, 138 planner steps, ", 0) == 0);
-  REQUIRE(run_efsim("trace --world " + world() + " --env no-med-normal --seed 8 --out " + q(d / "t.jsonl")).status == 0);
+  CHECK(direct.out.rfind((d / "a.html").string() + ": 1 run, 143 planner steps, ", 0) == 0);
+  REQUIRE(run_efsim("trace --world " + world() + " --env no-low-aggressive --seed 8 --out " + q(d / "t.jsonl")).status == 0);
   const auto from_trace = run_efsim("view --trace " + q(d / "t.jsonl") + " --label ep8 --out " + q(d / "b.html"));
   REQUIRE_MESSAGE(from_trace.status == 0, from_trace.err);
   const std::string a = read_text(d / "a.html"), b = read_text(d / "b.html");
@@ -34,7 +34,7 @@ TEST_CASE("view: an episode run here and its trace give the same page, and two t
   REQUIRE(run_efsim("view --trace " + q(d / "t.jsonl") + " --label ep8 --out " + q(d / "b2.html")).status == 0);
   CHECK(read_text(d / "b2.html") == b);
 
-  REQUIRE(run_efsim("trace --world " + world() + " --env no-med-normal --seed 8 --policy always-go --out " + q(d / "g.jsonl")).status == 0);
+  REQUIRE(run_efsim("trace --world " + world() + " --env no-low-aggressive --seed 8 --policy always-go --out " + q(d / "g.jsonl")).status == 0);
   const auto cmp = run_efsim("view --trace " + q(d / "t.jsonl") + " --trace " + q(d / "g.jsonl") +
                              " --label prior --label always-go --out " + q(d / "cmp.html"));
   REQUIRE_MESSAGE(cmp.status == 0, cmp.err);
