@@ -180,7 +180,7 @@ RouteConflicts::Key RouteConflicts::key_of(const Scenario& sc) {
   k.ego_route = sc.ego.route;
   const RouteDesc* ego = nullptr;
   for (const auto& r : sc.ego_routes)
-    if (r.id == sc.ego.route) ego = &r;
+    if (r.id == sc.ego.route && !ego) ego = &r;  // the first, as Scenario::ego_route()
   k.routes.push_back(ego ? ego->points : std::vector<sim::Vec2>{});
   for (const auto& r : sc.rival_routes) {
     k.routes.push_back(r.points);
