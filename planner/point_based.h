@@ -9,9 +9,15 @@
 //  1. Beliefs: `belief_points` distinct beliefs (L1 distance > min_distance
 //     from all collected so far) from simulated episodes of the model itself:
 //     from the start belief (uniform when the model gives none) a state is
-//     drawn, then uniformly random actions, sampled transitions and
-//     observations and the exact belief update, restarting every
-//     `collect_horizon` steps. The start belief is always point 0.
+//     drawn, then at each step the QMDP action at the current belief, or
+//     with probability `collect_epsilon` a uniformly random action, sampled
+//     transitions and observations and the exact belief update, restarting
+//     every `collect_horizon` steps. The start belief is always point 0.
+//     collect_epsilon 1 (the default) is Perseus' published random
+//     collection. Neither it nor the QMDP-guided one reaches the beliefs
+//     where MODIA could edge (the ego held at the stop line, the rival's
+//     blocking uncertain: 0.14 % of MODIA's DC beliefs), so beliefs MODIA
+//     actually had can be given (`recorded`, below) — README "In the world".
 //  2. Initial vectors: the blind policies, α_a = R(·,a) + γ T_a α_a (one
 //     vector per action, solved to tolerance) — a lower bound.
 //  3. Perseus stages: back up randomly chosen points until every point's
@@ -26,9 +32,11 @@
 // Deterministic: one std::mt19937_64 seeded with `seed`, nothing global.
 #pragma once
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "planner/alpha_policy.h"
+#include "planner/param_table.h"
 #include "planner/pomdp.h"
 
 namespace efsim::planner {
@@ -36,10 +44,41 @@ namespace efsim::planner {
 struct PointBasedOptions {
   int belief_points = 200;       // [1, 1e6] size of the belief set
   int collect_horizon = 20;      // [1, 1e6] steps per simulated collection episode
+  // [0, 1] probability that a collection step takes a uniformly random action
+  // instead of QMDP's at the current belief. Default 1: random actions only,
+  // Perseus' published collection (and this solver's so far). The guided
+  // collection (< 1) is kept as an option, not the default, because on
+  // MODIA's model it did not do what it was meant to (README "In the world":
+  // no edge at any ε, and at 0.1 a belief set so uniform in its best action
+  // that the blind vectors already "converge" and MODIA goes blind).
+  double collect_epsilon = 1;
+  // [0, 1e6] at most this many points from `recorded` beliefs (below); the
+  // rest are simulated. 100: half the default set, so the recorded beliefs
+  // neither crowd out the model's own reach nor vanish in it.
+  int recorded_points = 100;
   double min_distance = 1e-3;    // [0, 2] L1 distance below which a belief counts as already collected
   int max_iterations = 500;      // [1, 1e7] Perseus stages at most
   double tolerance = 1e-5;       // (0, inf) stop when no point's value rises more than this × max|R| in a stage
   std::uint64_t seed = 1;        // collection and backup order
+};
+
+// The numeric options, each declared once (planner/param_table.h): the
+// solver's range checks and the README table come from here; `seed` (a u64)
+// is any value.
+inline constexpr Param<PointBasedOptions> kPointBasedParams[] = {
+    {"belief_points", &PointBasedOptions::belief_points, 1, 1000000, "", "size of the belief set"},
+    {"collect_horizon", &PointBasedOptions::collect_horizon, 1, 1000000, "",
+     "steps per simulated collection episode before restarting at the start belief"},
+    {"collect_epsilon", &PointBasedOptions::collect_epsilon, 0, 1, "",
+     "probability that a collection step takes a uniformly random action instead of QMDP's (1 = random actions only)"},
+    {"recorded_points", &PointBasedOptions::recorded_points, 0, 1000000, "",
+     "at most this many belief points from recorded beliefs (model solve --beliefs-from), stratified by their QMDP action"},
+    {"min_distance", &PointBasedOptions::min_distance, 0, 2, "",
+     "L1 distance below which a belief counts as already collected"},
+    {"max_iterations", &PointBasedOptions::max_iterations, 1, 10000000, "", "Perseus stages at most"},
+    {"tolerance", &PointBasedOptions::tolerance, 0, kParamInf, "",
+     "stop when no point's value rises by more than this × max|R(s,a)| in a stage (nor in a backup of every point)",
+     Lower::open},
 };
 
 struct PointBasedPolicy : AlphaPolicy {
@@ -51,6 +90,15 @@ struct PointBasedPolicy : AlphaPolicy {
 };
 
 // Throws std::invalid_argument on options out of range or discount >= 1.
-PointBasedPolicy solve_point_based(const Pomdp& pomdp, const PointBasedOptions& options = {});
+// `recorded`: beliefs an agent actually had (e.g. MODIA's DC beliefs replayed
+// from episode histories, planner/history_beliefs.h). At most
+// `recorded_points` of them join the set right after the start belief,
+// stratified by the QMDP action at each (an equal share per action, evenly
+// spaced within each action's beliefs, so rare decisions are represented),
+// each unless within min_distance of one already in; the simulated
+// collection fills the rest up to belief_points. Each must
+// have |S| entries summing to 1 (else std::invalid_argument).
+PointBasedPolicy solve_point_based(const Pomdp& pomdp, const PointBasedOptions& options = {},
+                                   std::span<const std::vector<double>> recorded = {});
 
 }  // namespace efsim::planner

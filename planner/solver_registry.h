@@ -5,6 +5,7 @@
 #pragma once
 #include <span>
 #include <string>
+#include <vector>
 
 #include "planner/alpha_policy.h"
 #include "planner/point_based.h"
@@ -18,6 +19,9 @@ struct SolverOptions {
   double qmdp_tolerance = 1e-4;  // (0, inf) QMDP: stop when the max-norm Bellman residual is below this
   int qmdp_max_iterations = 100000;  // [1, inf) QMDP sweeps at most
   PointBasedOptions point_based;  // pbvi (planner/point_based.h)
+  // pbvi: beliefs an agent actually had, for the belief set (planner/point_based.h
+  // `recorded`; planner/history_beliefs.h replays them from histories). Empty: none.
+  std::vector<std::vector<double>> recorded_beliefs;
 };
 
 struct SolvedPolicy {

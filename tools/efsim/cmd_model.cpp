@@ -2,7 +2,9 @@
 // (or a learned/filtered) model as .pomdp, solve any .pomdp (QMDP or
 // point-based) into a pomdp-solve .alpha file, simulate an .alpha policy on a
 // .pomdp, and summarize a .pomdp.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -12,6 +14,8 @@
 
 #include "planner/alpha_file.h"
 #include "planner/atomic_file.h"
+#include "planner/history_beliefs.h"
+#include "planner/history_io.h"
 #include "planner/model_file.h"
 #include "planner/pomdp_file.h"
 #include "planner/qmdp.h"
@@ -76,7 +80,7 @@ Pomdp read_pomdp(const std::string& path, bool verbose) {
 
 void add_solve(CLI::App& group) {
   struct Opts {
-    std::string pomdp, out, solver = "qmdp";
+    std::string pomdp, out, solver = "qmdp", beliefs_from;
     double tolerance = 1e-4;
     bool verbose = false;
     planner::PointBasedOptions pb;
@@ -87,7 +91,8 @@ void add_solve(CLI::App& group) {
       "Solve any .pomdp file and write its alpha vectors in pomdp-solve's .alpha format:\n"
       "--solver qmdp (value iteration on the underlying MDP, one vector per action) or pbvi\n"
       "(Perseus point-based value iteration over beliefs collected by simulating the model from\n"
-      "its start belief with random actions; many vectors per action). Prints a summary\n"
+      "its start belief with the QMDP policy and epsilon-random actions; many vectors per action).\n"
+      "Prints a summary\n"
       "(iterations, residual or last rise) to stderr.");
   cmd->add_option("--pomdp", o->pomdp, "Input .pomdp file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output .alpha file (written atomically)")->required();
@@ -113,6 +118,19 @@ void add_solve(CLI::App& group) {
                   "pbvi: steps per simulated collection episode before restarting at the start belief")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--collect-epsilon", o->pb.collect_epsilon,
+                  "pbvi: probability that a collection step takes a uniformly random action instead of QMDP's "
+                  "(1 = random actions only)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--beliefs-from", o->beliefs_from,
+                  "pbvi: a folder of episode histories (efsim generate output, *.hist) whose MODIA DC beliefs, "
+                  "replayed through this model, join the belief set (up to --recorded-points)")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--recorded-points", o->pb.recorded_points,
+                  "pbvi: at most this many belief points from --beliefs-from, an equal share per QMDP action")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--iterations", o->pb.max_iterations, "pbvi: Perseus stages at most")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000000));
@@ -126,6 +144,22 @@ void add_solve(CLI::App& group) {
     planner::SolverOptions so;
     so.qmdp_tolerance = o->tolerance;
     so.point_based = o->pb;
+    if (!o->beliefs_from.empty()) {
+      if (o->solver != "pbvi") throw std::runtime_error("--beliefs-from is a pbvi option (the solver is " + o->solver + ")");
+      // Every *.hist in file-name order: the same files give the same set.
+      std::vector<std::filesystem::path> files;
+      for (const auto& e : std::filesystem::directory_iterator(o->beliefs_from))
+        if (e.path().extension() == ".hist") files.push_back(e.path());
+      std::sort(files.begin(), files.end());
+      if (files.empty()) throw std::runtime_error(o->beliefs_from + ": no .hist files (efsim generate writes them)");
+      std::vector<planner::EpisodeHistory> h;
+      for (const auto& f : files) {
+        auto part = planner::read_histories(f);
+        h.insert(h.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
+      }
+      so.recorded_beliefs = planner::replay_dc_beliefs(m, h);
+      std::fprintf(stderr, "%zu DC beliefs replayed from %zu episodes\n", so.recorded_beliefs.size(), h.size());
+    }
     const planner::SolvedPolicy p = planner::solve_policy(o->solver, m, so);
     std::fprintf(stderr, "%s\n", p.summary.c_str());
     // Checked before writing: a failed run leaves no output file (SPEC §8).
