@@ -17,6 +17,7 @@
 #include "agents/episode.h"
 #include "agents/episode_io.h"
 #include "planner/history_io.h"
+#include "planner/alpha_file.h"
 #include "planner/model_file.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
@@ -57,6 +58,7 @@ struct RunArgs {
 
 struct GenerateArgs {
   std::string world = "worlds/t_intersection.xml", env = "all", seeds = "0..100", model, policy = "modia", out, solver;
+  std::string alpha;  // MODIA's policy from this .alpha file instead of a solve
   int jobs = 0;
   long batch = kGenerateBatch;
 };
@@ -143,8 +145,13 @@ void generate_command(const GenerateArgs& a) {
   const auto seeds = agents::parse_seed_range(a.seeds);
   const auto policy = agents::parse_ego_policy(a.policy);
   if (a.jobs < 0) throw std::invalid_argument("jobs: must be >= 0 (0 = all cores), got " + std::to_string(a.jobs));
-  const std::string solver = chosen_solver(a.solver, scenario.modia.solver);
-  const auto model = load_model(a.model, solver);
+  const std::string solver = a.alpha.empty() ? chosen_solver(a.solver, scenario.modia.solver) : "alpha";
+  const auto model = a.alpha.empty() ? load_model(a.model, solver) : std::make_shared<LoadedModel>();
+  if (!a.alpha.empty()) {  // e.g. `model solve --solver pbvi --beliefs-from DIR` (issue 11)
+    model->pomdp = a.model.empty() ? planner::make_stop_uncontrolled() : planner::load_model_pomdp(a.model);
+    model->policy = planner::read_alpha_file(a.alpha, model->pomdp.num_states(), model->pomdp.num_actions());
+    model->label = (a.model.empty() ? std::string("prior") : a.model) + " (" + a.alpha + ")";
+  }
   std::vector<agents::EnvSelection> selections;
   for (const auto& e : envs) selections.push_back(agents::select_environment(scenario, e));
   agents::EpisodeOptions opt;
@@ -191,7 +198,8 @@ void generate_command(const GenerateArgs& a) {
   const std::string run_key = std::string(EFSIM_VERSION) + " " + experiment::build_id() + "\n" + experiment::read_file(a.world) + "\n" +
                               (a.model.empty() ? std::string("prior") : experiment::read_file(a.model)) + "\n" +
                               a.policy + "\n" + seeds_key + "\nbatch " + std::to_string(a.batch) +
-                              (solver == "qmdp" ? std::string() : "\nsolver " + solver);
+                              (solver == "qmdp" ? std::string() : "\nsolver " + solver) +
+                              (a.alpha.empty() ? std::string() : "\n" + experiment::read_file(a.alpha));
   const long total = static_cast<long>(envs.size() * seeds.size());
   const int jobs = a.jobs > 0 ? a.jobs : omp_get_num_procs();
   const bool progress = isatty(STDERR_FILENO);
@@ -328,7 +336,12 @@ void register_world_commands(CLI::App& app) {
     c->add_option("--env", args->env, "Environment name, comma list, or 'all' (the 18)")->capture_default_str();
     c->add_option("--seeds", args->seeds, "Seeds: A..B (inclusive) or A,B,C")->capture_default_str();
     c->add_option("--model", args->model, "Model file (JSON) for MODIA; default: the prior model");
-    add_solver_option(c, args->solver);
+    auto* solver_opt = add_solver_option(c, args->solver);
+    c->add_option("--alpha", args->alpha,
+                  "MODIA's policy from this .alpha file (e.g. efsim model solve --solver pbvi --beliefs-from DIR) "
+                  "instead of solving the model")
+        ->check(CLI::ExistingFile)
+        ->excludes(solver_opt);
     c->add_option("--policy", args->policy, "Ego policy: modia | always-go")->capture_default_str();
     c->add_option("--jobs", args->jobs, "Parallel episodes (0 = all cores); outputs do not depend on it")
         ->capture_default_str()
