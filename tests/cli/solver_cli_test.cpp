@@ -70,3 +70,62 @@ TEST_CASE("cli: <modia solver> must name a registered solver") {
   CHECK(r.status == 1);
   CHECK(r.err.find("<modia> attribute 'solver': unknown solver 'sarsop' (want qmdp|pbvi)") != std::string::npos);
 }
+
+TEST_CASE("cli: model solve --beliefs-from replays MODIA's DC beliefs - generate --alpha runs that policy") {
+  TempDir tmp;
+  const std::string d = tmp.path.string();
+  auto r = run_efsim("generate --env no-low-normal --seeds 0..1 --jobs 1 --out '" + d + "/q'");
+  REQUIRE(r.status == 0);
+  r = run_efsim("model export --out '" + d + "/prior.pomdp'");
+  REQUIRE(r.status == 0);
+  const std::string solve = "model solve --solver pbvi --pomdp '" + d + "/prior.pomdp' --belief-points 20 --iterations 3 ";
+  r = run_efsim(solve + "--beliefs-from '" + d + "/q' --recorded-points 6 --out '" + d + "/a.alpha'");
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find(" DC beliefs replayed from 2 episodes\n") != std::string::npos);
+  CHECK(r.err.find("PBVI (Perseus): 20 beliefs, 3 stages") != std::string::npos);
+  // Deterministic: the same histories and seed give the same bytes.
+  REQUIRE(run_efsim(solve + "--beliefs-from '" + d + "/q' --recorded-points 6 --out '" + d + "/b.alpha'").status == 0);
+  CHECK(read_text(tmp / "a.alpha") == read_text(tmp / "b.alpha"));
+  // --recorded-points 0 is the plain collection.
+  REQUIRE(run_efsim(solve + "--beliefs-from '" + d + "/q' --recorded-points 0 --out '" + d + "/c.alpha'").status == 0);
+  REQUIRE(run_efsim(solve + "--out '" + d + "/plain.alpha'").status == 0);
+  CHECK(read_text(tmp / "c.alpha") == read_text(tmp / "plain.alpha"));
+  // --collect-epsilon 1 is the default.
+  REQUIRE(run_efsim(solve + "--collect-epsilon 1 --out '" + d + "/e1.alpha'").status == 0);
+  CHECK(read_text(tmp / "e1.alpha") == read_text(tmp / "plain.alpha"));
+  // generate --alpha: the same episodes for --jobs 1 and 2, labelled with the file.
+  r = run_efsim("generate --env no-low-normal --seeds 0..1 --jobs 1 --alpha '" + d + "/a.alpha' --out '" + d + "/g1'");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("(" + d + "/a.alpha)") != std::string::npos);
+  REQUIRE(run_efsim("generate --env no-low-normal --seeds 0..1 --jobs 2 --alpha '" + d + "/a.alpha' --out '" + d +
+                    "/g2'")
+              .status == 0);
+  CHECK(read_text(tmp / "g1" / "metrics.csv") == read_text(tmp / "g2" / "metrics.csv"));
+  CHECK(read_text(tmp / "g1" / "no-low-normal.hist") == read_text(tmp / "g2" / "no-low-normal.hist"));
+}
+
+TEST_CASE("cli: the belief-set options refuse bad values with the exact message") {
+  TempDir tmp;
+  write_text(tmp / "tiger.pomdp", kTigerPomdp);
+  const std::string d = tmp.path.string();
+  const std::string solve = "model solve --pomdp '" + d + "/tiger.pomdp' --out '" + d + "/x.alpha' ";
+  auto r = run_efsim(solve + "--solver pbvi --collect-epsilon 2");
+  CHECK(r.status == 2);
+  CHECK(r.err == "efsim: --collect-epsilon: Value 2 not in range 0.000000 to 1.000000\nRun with --help for usage.\n");
+  r = run_efsim(solve + "--solver pbvi --recorded-points -1");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--recorded-points: Value -1 not in range 0 to 1000000") != std::string::npos);
+  std::filesystem::create_directories(tmp / "empty");
+  r = run_efsim(solve + "--beliefs-from '" + d + "/empty'");
+  CHECK(r.status == 1);
+  CHECK(r.err == "efsim: --beliefs-from is a pbvi option (the solver is qmdp)\n");
+  r = run_efsim(solve + "--solver pbvi --beliefs-from '" + d + "/empty'");
+  CHECK(r.status == 1);
+  CHECK(r.err == "efsim: " + d + "/empty: no .hist files (efsim generate writes them)\n");
+  CHECK_FALSE(std::filesystem::exists(tmp / "x.alpha"));
+  // generate takes a policy from a solver or from a file, not both.
+  r = run_efsim("generate --env no-low-normal --seeds 0 --solver qmdp --alpha '" + d + "/tiger.pomdp' --out '" + d +
+                "/g'");
+  CHECK(r.status == 2);
+  CHECK(r.err == "efsim: --solver excludes --alpha\nRun with --help for usage.\n");
+}

@@ -1,8 +1,9 @@
 // Each registered solver (planner/solver_registry.h) on the prior
-// stop-uncontrolled model: the offline solve (default options) and one MODIA
-// step with five decision components over its policy (QMDP: 3 vectors;
-// pbvi: one per surviving belief-point backup). The solve time bounds what
-// `efsim experiment --solver pbvi` spends per model.
+// stop-uncontrolled model and on a learned-like one (tools/bench/learned_like.h):
+// the offline solve (default options) and one MODIA step with five decision
+// components over its policy (QMDP: 3 vectors; pbvi: one per surviving
+// belief-point backup). The solve time bounds what `efsim experiment
+// --solver pbvi` spends per model (one solve per evaluation cell).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -11,6 +12,7 @@
 #include "planner/modia.h"
 #include "planner/solver_registry.h"
 #include "planner/stop_uncontrolled.h"
+#include "tools/bench/learned_like.h"
 
 using namespace efsim::planner;
 
@@ -20,8 +22,8 @@ int obs(Position e, Position r, bool blk, Aggressiveness ag, bool los) {
   return StateTuple{e, r, blk, ag, los}.index();
 }
 
-void BM_Solve(benchmark::State& state, const char* solver) {
-  const Pomdp m = make_stop_uncontrolled();
+void BM_Solve(benchmark::State& state, const char* solver, bool learned) {
+  const Pomdp m = learned ? efsim::bench::learned_like_model() : make_stop_uncontrolled();
   std::size_t vectors = 0;
   for (auto _ : state) {
     SolvedPolicy p = solve_policy(solver, m);
@@ -54,8 +56,10 @@ void BM_ModiaStep5Dcs(benchmark::State& state, const char* solver) {
   state.counters["vectors"] = static_cast<double>(p.policy.num_vectors());
 }
 
-BENCHMARK_CAPTURE(BM_Solve, qmdp, "qmdp")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Solve, pbvi, "pbvi")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Solve, qmdp_prior, "qmdp", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solve, pbvi_prior, "pbvi", false)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Solve, qmdp_learned_like, "qmdp", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solve, pbvi_learned_like, "pbvi", true)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_ModiaStep5Dcs, qmdp, "qmdp")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModiaStep5Dcs, pbvi, "pbvi")->Unit(benchmark::kMicrosecond);
 
