@@ -91,8 +91,8 @@ void add_solve(CLI::App& group) {
       "Solve any .pomdp file and write its alpha vectors in pomdp-solve's .alpha format:\n"
       "--solver qmdp (value iteration on the underlying MDP, one vector per action) or pbvi\n"
       "(Perseus point-based value iteration over beliefs collected by simulating the model from\n"
-      "its start belief with the QMDP policy and epsilon-random actions; many vectors per action).\n"
-      "Prints a summary\n"
+      "its start belief with random actions, or QMDP's with --collect-epsilon < 1, plus beliefs\n"
+      "replayed from recorded episodes with --beliefs-from; many vectors per action). Prints a summary\n"
       "(iterations, residual or last rise) to stderr.");
   cmd->add_option("--pomdp", o->pomdp, "Input .pomdp file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output .alpha file (written atomically)")->required();
