@@ -63,8 +63,9 @@ struct PointBasedOptions {
 };
 
 // The numeric options, each declared once (planner/param_table.h): the
-// solver's range checks and the README table come from here; `seed` (a u64)
-// is any value.
+// solver's range checks and their messages come from this table (the
+// README's table and `model solve --help` are written by hand beside it);
+// `seed` (a u64) is any value.
 inline constexpr Param<PointBasedOptions> kPointBasedParams[] = {
     {"belief_points", &PointBasedOptions::belief_points, 1, 1000000, "", "size of the belief set"},
     {"collect_horizon", &PointBasedOptions::collect_horizon, 1, 1000000, "",
