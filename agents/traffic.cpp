@@ -10,11 +10,11 @@
 namespace efsim::agents {
 namespace {
 
-// Half extent of a box along unit axis `n`.
-double half_extent(const sim::OrientedBox& b, sim::Vec2 n) {
-  const sim::Vec2 f = b.pose.forward(), l = b.pose.left();
+// Half extent of a box along unit axis `n`, given the box's forward() and left().
+double half_extent(const sim::OrientedBox& b, sim::Vec2 f, sim::Vec2 l, sim::Vec2 n) {
   return std::abs(0.5 * b.length * f.dot(n)) + std::abs(0.5 * b.width * l.dot(n));
 }
+double half_extent(const sim::OrientedBox& b, sim::Vec2 n) { return half_extent(b, b.pose.forward(), b.pose.left(), n); }
 
 }  // namespace
 
@@ -28,6 +28,7 @@ Traffic::Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int c
   }
   for (auto role : {sim::BodyRole::parked_car, sim::BodyRole::building})
     for (int id : world.ids(role)) occluders_.emplace_back(id, world.box(id));
+  for (const auto& [id, box] : occluders_) occluder_axes_.emplace_back(box.pose.forward(), box.pose.left());
   rules_ = TrafficRules(scenario, routes_, route_width_);
 }
 
@@ -36,6 +37,17 @@ sim::OrientedBox Traffic::box_at(int route, double s) const {
   b.pose = routes_[route].pose_at(s);
   b.length = scenario_->traffic.rival_length_m;
   b.width = scenario_->traffic.rival_width_m;
+  return b;
+}
+
+sim::OrientedBox Traffic::box_at(int route, double s, sim::Vec2& fwd, sim::Vec2& left) const {
+  const auto f = routes_[route].frame_at(s);
+  sim::OrientedBox b;
+  b.pose = f.pose;
+  b.length = scenario_->traffic.rival_length_m;
+  b.width = scenario_->traffic.rival_width_m;
+  fwd = f.forward;
+  left = f.left;
   return b;
 }
 
@@ -114,7 +126,7 @@ void Traffic::add_rival(int route, double s, double speed, double desired) {
   r.s = s;
   r.speed = speed;
   r.desired_speed = desired;
-  r.box = box_at(route, s);
+  r.box = box_at(route, s, r.fwd, r.left);
   r.rule = rules_.spawn_state(route, s);
   r.driver = make_driver_model(behavior_);
   r.id = world_->add_vehicle(r.box, scenario_->traffic.rival_height_m, sim::BodyRole::rival);
@@ -122,26 +134,29 @@ void Traffic::add_rival(int route, double s, double speed, double desired) {
 }
 
 Leader Traffic::in_path(const Rival& r, const Obstacle& o) const {
+  return in_path(r, r.box.pose.forward(), o, o.box.pose.forward(), o.box.pose.left());
+}
+
+Leader Traffic::in_path(const Rival& r, sim::Vec2 fwd, const Obstacle& o, sim::Vec2 o_fwd, sim::Vec2 o_left) const {
   Leader none;
   const auto& path = routes_[r.route];
   const double look = scenario_->traffic.lookahead_m;
-  const sim::Vec2 fwd = r.box.pose.forward();
   const sim::Vec2 d = o.box.pose.p - r.box.pose.p;
   const double reach = look + o.box.length;
   if (d.x * d.x + d.y * d.y > reach * reach) return none;
   if (d.dot(fwd) < 0) return none;  // behind the rival's centre
   const double s_o = path.project(o.box.pose.p);
   if (s_o <= r.s || s_o - r.s > look) return none;
-  const sim::Pose2 q = path.pose_at(s_o);
-  const sim::Vec2 t = q.forward(), n = q.left();
+  const auto q = path.frame_at(s_o);
+  const sim::Vec2 t = q.forward, n = q.left;
   // Beyond the path's end the projection clamps to the end point: not in the path.
-  if (std::abs((o.box.pose.p - q.p).dot(t)) > 0.5 * o.box.length + 0.5 * o.box.width) return none;
-  const double lateral = std::abs((o.box.pose.p - q.p).dot(n));
-  if (lateral > 0.5 * route_width_[r.route] + half_extent(o.box, n)) return none;
+  if (std::abs((o.box.pose.p - q.pose.p).dot(t)) > 0.5 * o.box.length + 0.5 * o.box.width) return none;
+  const double lateral = std::abs((o.box.pose.p - q.pose.p).dot(n));
+  if (lateral > 0.5 * route_width_[r.route] + half_extent(o.box, o_fwd, o_left, n)) return none;
   Leader l;
   l.present = true;
-  l.gap = std::max(0.0, s_o - r.s - 0.5 * r.box.length - half_extent(o.box, t));
-  l.speed = std::max(0.0, o.speed * std::cos(o.box.pose.yaw - q.yaw));
+  l.gap = std::max(0.0, s_o - r.s - 0.5 * r.box.length - half_extent(o.box, o_fwd, o_left, t));
+  l.speed = std::max(0.0, o.speed * std::cos(o.box.pose.yaw - q.pose.yaw));
   return l;
 }
 
@@ -162,7 +177,7 @@ void Traffic::spawn_initial(Rng& rng, const Obstacle& ego) {
   for (auto& r : rivals_) {
     for (const auto& o : rivals_) {
       if (o.id == r.id) continue;
-      const Leader l = in_path(r, {o.id, o.box, o.speed});
+      const Leader l = in_path(r, r.fwd, {o.id, o.box, o.speed}, o.fwd, o.left);
       if (l.present && l.gap < behavior_.min_gap_m + r.speed * behavior_.headway_s)
         r.speed = std::min(r.speed, o.speed * 0.5);
     }
@@ -176,7 +191,8 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
-      const Leader l = in_path(rivals_[i], {rivals_[j].id, rivals_[j].box, rivals_[j].speed});
+      const Rival& o = rivals_[j];
+      const Leader l = in_path(rivals_[i], rivals_[i].fwd, {o.id, o.box, o.speed}, o.fwd, o.left);
       if (l.present) found[i].push_back({static_cast<int>(j), l});
     }
   }
@@ -202,13 +218,14 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
   // Pass 2: IDM on the nearest obstacle noticed for at least the reaction delay.
   std::vector<double> acc(n, 0.0);
   std::vector<char> held(n, 0);  // held at its stop line by its route's rule this step
+  const sim::Vec2 ego_fwd = ego.box.pose.forward(), ego_left = ego.box.pose.left();
   for (std::size_t i = 0; i < n; ++i) {
     Rival& r = rivals_[i];
     std::vector<std::pair<int, Leader>> obstacles;
     for (std::size_t f = 0; f < found[i].size(); ++f)
       if (!skip[i][f]) obstacles.push_back({rivals_[found[i][f].first].id, found[i][f].second});
     if (ego.id >= 0) {
-      Leader l = in_path(r, ego);
+      Leader l = in_path(r, r.fwd, ego, ego_fwd, ego_left);
       // Not in the corridor yet but pulling out towards it: yield if it can still stop.
       // Pulling out, or standing in this rival's corridor: keep clear of the ego's whole swept zone.
       if ((ego.pulling_out || l.present) && r.route < static_cast<int>(conflicts_.size())) {
@@ -232,8 +249,9 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
     r.noticed = std::move(noticed);
     r.fresh = false;
     // Parked cars and buildings never move: no reaction delay.
-    for (const auto& [id, box] : occluders_) {
-      const Leader l = in_path(r, {id, box, 0.0});
+    for (std::size_t k = 0; k < occluders_.size(); ++k) {
+      const auto& [id, box] = occluders_[k];
+      const Leader l = in_path(r, r.fwd, {id, box, 0.0}, occluder_axes_[k].first, occluder_axes_[k].second);
       if (l.present && (!lead.present || l.gap < lead.gap)) lead = l;
     }
     if (rules_.any()) {
@@ -269,7 +287,7 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
       ++pending_;
       continue;
     }
-    r.box = box_at(r.route, r.s);
+    r.box = box_at(r.route, r.s, r.fwd, r.left);
     world_->set_pose(r.id, r.box.pose);
     rules_.after_move(r, t);
     kept.push_back(std::move(r));
@@ -280,14 +298,14 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
   for (int k = pending_; k > 0; --k) {
     const int route = pick_route(rng);
     const double v0 = uniform(rng, behavior_.speed_min_kmh, behavior_.speed_max_kmh) / 3.6;
-    const auto box = box_at(route, 0.0);
-    if (!spot_free(box, ego, clear + v0 * behavior_.headway_s)) continue;
     Rival probe;
+    const auto box = box_at(route, 0.0, probe.fwd, probe.left);
+    if (!spot_free(box, ego, clear + v0 * behavior_.headway_s)) continue;
     probe.route = route;
     probe.box = box;
     double v = v0;
     for (const auto& o : rivals_) {
-      const Leader l = in_path(probe, {o.id, o.box, o.speed});
+      const Leader l = in_path(probe, probe.fwd, {o.id, o.box, o.speed}, o.fwd, o.left);
       if (l.present && l.gap < behavior_.min_gap_m + v0 * behavior_.headway_s * 2) v = std::min(v, o.speed);
     }
     add_rival(route, 0.0, rules_.spawn_speed(route, 0.0, v, behavior_), v0);

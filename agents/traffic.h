@@ -30,6 +30,7 @@ struct Rival {
   double desired_speed = 0;
   double accel = 0;       // last applied
   sim::OrientedBox box;   // current footprint
+  sim::Vec2 fwd, left;    // box.pose.forward() and left(), cached when Traffic moves it
   // Obstacles in the path and since when (the reaction delay starts there).
   std::vector<std::pair<int, double>> noticed;
   bool fresh = true;      // just spawned: already knows what is ahead
@@ -92,6 +93,11 @@ class Traffic {
 
  private:
   sim::OrientedBox box_at(int route, double s) const;
+  // box_at with the box's forward() and left() (cached per route segment).
+  sim::OrientedBox box_at(int route, double s, sim::Vec2& fwd, sim::Vec2& left) const;
+  // in_path with the rival's forward() and the obstacle's forward() and
+  // left() given (the per-step pass computes each once, not per pair).
+  Leader in_path(const Rival& r, sim::Vec2 r_fwd, const Obstacle& o, sim::Vec2 o_fwd, sim::Vec2 o_left) const;
   bool in_corridor(int route, const sim::OrientedBox& box) const;
   // Where the ego's swept path meets a rival route's corridor.
   struct Conflict {
@@ -113,6 +119,7 @@ class Traffic {
   std::vector<double> weights_;
   std::vector<Rival> rivals_;
   std::vector<std::pair<int, sim::OrientedBox>> occluders_;
+  std::vector<std::pair<sim::Vec2, sim::Vec2>> occluder_axes_;  // forward(), left() of occluders_
   TrafficRules rules_;
   int pending_ = 0;
 };

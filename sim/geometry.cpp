@@ -149,6 +149,11 @@ Polyline::Polyline(std::vector<Vec2> points) {
   s_.resize(points_.size());
   s_[0] = 0;
   for (std::size_t i = 1; i < points_.size(); ++i) s_[i] = s_[i - 1] + (points_[i] - points_[i - 1]).norm();
+  for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
+    const Vec2 d = points_[i + 1] - points_[i];
+    yaw_.push_back(std::atan2(d.y, d.x));
+    dir_.push_back(Pose2{{}, yaw_.back()}.forward());
+  }
 }
 
 std::size_t Polyline::segment_index(double s) const {
@@ -169,9 +174,20 @@ Vec2 Polyline::point_at(double s) const {
 
 double Polyline::heading_at(double s) const {
   if (points_.empty()) throw std::logic_error("polyline: empty");
-  const std::size_t i = segment_index(std::clamp(s, 0.0, length()));
-  const Vec2 d = points_[i + 1] - points_[i];
-  return std::atan2(d.y, d.x);
+  return yaw_[segment_index(std::clamp(s, 0.0, length()))];
+}
+
+Polyline::Frame Polyline::frame_at(double s) const {
+  if (points_.empty()) throw std::logic_error("polyline: empty");
+  s = std::clamp(s, 0.0, length());
+  const std::size_t i = segment_index(s);
+  const double seg = s_[i + 1] - s_[i];
+  const double t = seg > 0 ? (s - s_[i]) / seg : 0.0;
+  Frame f;
+  f.pose = {points_[i] + (points_[i + 1] - points_[i]) * t, yaw_[i]};
+  f.forward = dir_[i];
+  f.left = {-dir_[i].y, dir_[i].x};  // Pose2::left(): {-sin, cos}
+  return f;
 }
 
 double Polyline::project(Vec2 q) const {

@@ -70,6 +70,13 @@ class Polyline {
   Vec2 point_at(double s) const;
   double heading_at(double s) const;  // yaw of the segment holding s
   Pose2 pose_at(double s) const { return {point_at(s), heading_at(s)}; }
+  // pose_at(s) with its pose's forward() and left(), bit for bit, from the
+  // segment's cached cos/sin (no trig per query: rivals ask this per step).
+  struct Frame {
+    Pose2 pose;
+    Vec2 forward, left;
+  };
+  Frame frame_at(double s) const;
   // Arc length of the point of the polyline closest to q (first one on ties).
   double project(Vec2 q) const;
   // Distance from q to the polyline.
@@ -82,6 +89,8 @@ class Polyline {
   std::size_t segment_index(double s) const;  // i such that s_[i] <= s <= s_[i+1]
   std::vector<Vec2> points_;
   std::vector<double> s_;
+  std::vector<double> yaw_;   // yaw_[i]: heading of segment i (atan2)
+  std::vector<Vec2> dir_;     // dir_[i] = Pose2{.., yaw_[i]}.forward()
 };
 
 }  // namespace efsim::sim

@@ -166,8 +166,18 @@ void World::set_pose(int id, const Pose2& pose) {
   Body& b = impl_->get(id);
   if (!std::isfinite(pose.p.x) || !std::isfinite(pose.p.y) || !std::isfinite(pose.yaw))
     throw std::invalid_argument("set_pose: pose of body " + std::to_string(id) + " is not finite");
-  b.set_box_pose(pose);
-  b.object->setWorldTransform(to_transform(pose, b.height));
+  if (pose.yaw == b.box.pose.yaw) {
+    // Same heading (a rival on a straight stretch): the cached axes and the
+    // transform's rotation stay as they are, bit for bit; only the origin
+    // moves. Saves the sin/cos of the axes and of the quaternion.
+    b.box.pose = pose;
+    btTransform t = b.object->getWorldTransform();
+    t.setOrigin(btVector3(btScalar(pose.p.x), btScalar(pose.p.y), btScalar(b.height / 2)));
+    b.object->setWorldTransform(t);
+  } else {
+    b.set_box_pose(pose);
+    b.object->setWorldTransform(to_transform(pose, b.height));
+  }
   // Bullet keeps the broadphase AABB until told: without this, rays and
   // pairs would still see the body at its old place.
   impl_->world->updateSingleAabb(b.object.get());
