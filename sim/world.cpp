@@ -4,6 +4,7 @@
 #include "sim/world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -73,32 +74,71 @@ void check_size(const OrientedBox& box, double height) {
 }  // namespace
 
 struct World::Impl {
+  // The Bullet world is built on the first question only Bullet answers
+  // (contacts(), RayMethod::bullet, a ray among more than kScanMax bodies):
+  // an episode asks none, and building it (its 4096-entry pools, memset)
+  // was a sixth of an episode's set-up. Until then the bodies live here only.
   std::unique_ptr<btDefaultCollisionConfiguration> config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btCollisionWorld> world;
+  std::unique_ptr<btCollisionWorld> world;  // null until ensure_bullet()
   std::vector<std::unique_ptr<Body>> bodies;  // index = id; null once removed
   std::vector<int> occluders;                 // alive static bodies, ascending id
+  std::vector<int> alive;                     // alive bodies, ascending id
 
-  Impl()
-      : config(std::make_unique<btDefaultCollisionConfiguration>()),
-        dispatcher(std::make_unique<btCollisionDispatcher>(config.get())),
-        broadphase(std::make_unique<btDbvtBroadphase>()),
-        world(std::make_unique<btCollisionWorld>(dispatcher.get(), broadphase.get(), config.get())) {
-    // set_pose refreshes the AABB of what moved; nothing else ever moves.
-    world->setForceUpdateAllAabbs(false);
-  }
+  Impl() = default;
   ~Impl() {
     // Bullet objects must leave the world before the world (and its
     // broadphase/dispatcher) go, in that order.
-    for (auto& b : bodies)
-      if (b) world->removeCollisionObject(b->object.get());
+    if (world)
+      for (auto& b : bodies)
+        if (b) world->removeCollisionObject(b->object.get());
     bodies.clear();
     world.reset();
     broadphase.reset();
     dispatcher.reset();
     config.reset();
   }
+
+  // Gives body `id` its Bullet shape and object at its current pose and adds
+  // it to the Bullet world.
+  void attach(int id) {
+    Body& b = *bodies[static_cast<std::size_t>(id)];
+    const bool is_static = b.group == RayMask::occluders;
+    b.shape = std::make_unique<btBoxShape>(
+        btVector3(btScalar(b.box.length / 2), btScalar(b.box.width / 2), btScalar(b.height / 2)));
+    b.object = std::make_unique<btCollisionObject>();
+    b.object->setCollisionShape(b.shape.get());
+    b.object->setWorldTransform(to_transform(b.box.pose, b.height));
+    b.object->setUserIndex(id);
+    if (is_static) {
+      b.object->setCollisionFlags(b.object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      // Occluders never touch each other: they only collide with vehicles.
+      world->addCollisionObject(b.object.get(), RayMask::occluders, RayMask::vehicles);
+    } else {
+      b.object->setCollisionFlags(b.object->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+      b.object->setActivationState(DISABLE_DEACTIVATION);
+      world->addCollisionObject(b.object.get(), RayMask::vehicles, RayMask::all);
+    }
+  }
+
+  void ensure_bullet() {
+    if (world) return;
+    config = std::make_unique<btDefaultCollisionConfiguration>();
+    dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
+    broadphase = std::make_unique<btDbvtBroadphase>();
+    world = std::make_unique<btCollisionWorld>(dispatcher.get(), broadphase.get(), config.get());
+    // set_pose refreshes the AABB of what moved; nothing else ever moves.
+    world->setForceUpdateAllAabbs(false);
+    for (int id : alive) attach(id);  // ascending id, as if added one by one
+  }
+
+  // A ray among few bodies tests each of them (bounding circle, then the
+  // exact slab test) instead of walking Bullet's tree: the same hits, since
+  // every hit lies inside the tree's (margin-padded) AABBs. Rays below the
+  // ground or of zero length keep the tree (its AABB test differs there).
+  bool scan(Vec2 from, Vec2 to, double z) const { return alive.size() <= kScanMax && z >= 0 && !(from == to); }
+  static constexpr std::size_t kScanMax = 64;
 
   const Body& get(int id) const {
     if (id < 0 || id >= static_cast<int>(bodies.size()) || !bodies[id])
@@ -127,25 +167,14 @@ int World::add_body(const OrientedBox& box, double height, BodyRole role, bool i
   b->height = height;
   b->role = role;
   b->group = is_static ? RayMask::occluders : RayMask::vehicles;
-  b->shape = std::make_unique<btBoxShape>(
-      btVector3(btScalar(box.length / 2), btScalar(box.width / 2), btScalar(height / 2)));
-  b->object = std::make_unique<btCollisionObject>();
-  b->object->setCollisionShape(b->shape.get());
-  b->object->setWorldTransform(to_transform(box.pose, height));
   const int id = static_cast<int>(impl_->bodies.size());
-  b->object->setUserIndex(id);
   if (is_static) {
-    b->object->setCollisionFlags(b->object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-    // Occluders never touch each other: they only collide with vehicles.
-    impl_->world->addCollisionObject(b->object.get(), RayMask::occluders, RayMask::vehicles);
-    impl_->occluders.push_back(static_cast<int>(impl_->bodies.size()));  // ids ascend: stays sorted
+    impl_->occluders.push_back(id);  // ids ascend: stays sorted
     ++occluder_revision_;
-  } else {
-    b->object->setCollisionFlags(b->object->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-    b->object->setActivationState(DISABLE_DEACTIVATION);
-    impl_->world->addCollisionObject(b->object.get(), RayMask::vehicles, RayMask::all);
   }
+  impl_->alive.push_back(id);
   impl_->bodies.push_back(std::move(b));
+  if (impl_->world) impl_->attach(id);
   return id;
 }
 
@@ -166,7 +195,14 @@ void World::set_pose(int id, const Pose2& pose) {
   Body& b = impl_->get(id);
   if (!std::isfinite(pose.p.x) || !std::isfinite(pose.p.y) || !std::isfinite(pose.yaw))
     throw std::invalid_argument("set_pose: pose of body " + std::to_string(id) + " is not finite");
-  if (pose.yaw == b.box.pose.yaw) {
+  // Bit for bit the same heading (also the sign of a zero: sin(-0) = -0).
+  const bool same_yaw = pose.yaw == b.box.pose.yaw && std::signbit(pose.yaw) == std::signbit(b.box.pose.yaw);
+  if (!impl_->world) {
+    if (same_yaw)
+      b.box.pose = pose;  // same heading: the cached axes stay
+    else
+      b.set_box_pose(pose);
+  } else if (same_yaw) {
     // Same heading (a rival on a straight stretch): the cached axes and the
     // transform's rotation stay as they are, bit for bit; only the origin
     // moves. Saves the sin/cos of the axes and of the quaternion.
@@ -180,12 +216,14 @@ void World::set_pose(int id, const Pose2& pose) {
   }
   // Bullet keeps the broadphase AABB until told: without this, rays and
   // pairs would still see the body at its old place.
-  impl_->world->updateSingleAabb(b.object.get());
+  if (impl_->world) impl_->world->updateSingleAabb(b.object.get());
 }
 
 void World::remove(int id) {
   impl_->get(id);  // throws for unknown ids
-  impl_->world->removeCollisionObject(impl_->bodies[id]->object.get());
+  if (impl_->world) impl_->world->removeCollisionObject(impl_->bodies[id]->object.get());
+  auto& alive = impl_->alive;
+  alive.erase(std::lower_bound(alive.begin(), alive.end(), id));
   if (impl_->bodies[id]->group == RayMask::occluders) {
     auto& occ = impl_->occluders;
     occ.erase(std::remove(occ.begin(), occ.end(), id), occ.end());
@@ -215,10 +253,7 @@ std::vector<int> World::ids(BodyRole role) const {
   return out;
 }
 
-std::size_t World::size() const {
-  return static_cast<std::size_t>(
-      std::count_if(impl_->bodies.begin(), impl_->bodies.end(), [](const auto& b) { return b != nullptr; }));
-}
+std::size_t World::size() const { return impl_->alive.size(); }
 
 // --- rays -------------------------------------------------------------------
 
@@ -294,6 +329,17 @@ RayHit World::ray_test(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int
   int id = -1;
   switch (ray_method_) {
     case RayMethod::broadphase_analytic: {
+      if (impl_->scan(from, to, z)) {
+        // Ascending id with a strict `<`: ties go to the lowest id, as in the tree walk.
+        for (int i : impl_->alive) {
+          const Body& b = *impl_->bodies[static_cast<std::size_t>(i)];
+          if (!impl_->candidate(b, i, z, mask, ignore_a, ignore_b)) continue;
+          const double e = b.entry(from, to);
+          if (e >= 0 && e < frac) frac = e, id = i;
+        }
+        break;
+      }
+      impl_->ensure_bullet();
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
       BroadphaseRay cb(f, t);
       cb.bodies = &impl_->bodies;
@@ -303,6 +349,7 @@ RayHit World::ray_test(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int
       break;
     }
     case RayMethod::bullet: {
+      impl_->ensure_bullet();
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
       BulletRay cb(f, t);
       cb.bodies = &impl_->bodies;
@@ -359,6 +406,14 @@ int World::first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, i
         }
         return -1;
       }
+      if (impl_->scan(from, to, z)) {
+        for (int i : impl_->alive) {
+          const Body& b = *impl_->bodies[static_cast<std::size_t>(i)];
+          if (impl_->candidate(b, i, z, mask, ignore_a, ignore_b) && b.entry(from, to) >= 0) return i;
+        }
+        return -1;
+      }
+      impl_->ensure_bullet();
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
       BroadphaseRay cb(f, t);
       cb.bodies = &impl_->bodies;
@@ -368,6 +423,7 @@ int World::first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, i
       return cb.best_id;
     }
     case RayMethod::bullet: {
+      impl_->ensure_bullet();
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
       BulletRay cb(f, t);
       cb.bodies = &impl_->bodies;
@@ -389,6 +445,7 @@ int World::first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, i
 // --- contacts and distances -------------------------------------------------
 
 std::vector<Contact> World::contacts() {
+  impl_->ensure_bullet();
   impl_->world->performDiscreteCollisionDetection();
   std::vector<Contact> out;
   btDispatcher* d = impl_->world->getDispatcher();
