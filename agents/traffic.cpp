@@ -29,6 +29,8 @@ Traffic::Traffic(const Scenario& scenario, const BehaviorPreset& behavior, int c
   for (auto role : {sim::BodyRole::parked_car, sim::BodyRole::building})
     for (int id : world.ids(role)) occluders_.emplace_back(id, world.box(id));
   for (const auto& [id, box] : occluders_) occluder_axes_.emplace_back(box.pose.forward(), box.pose.left());
+  for (std::size_t r = 0; r < routes_.size(); ++r)
+    for (const auto& [id, box] : occluders_) occluder_proj_.push_back(project(static_cast<int>(r), box.pose.p));
   rules_ = TrafficRules(scenario, routes_, route_width_);
 }
 
@@ -137,17 +139,28 @@ Leader Traffic::in_path(const Rival& r, const Obstacle& o) const {
   return in_path(r, r.box.pose.forward(), o, o.box.pose.forward(), o.box.pose.left());
 }
 
-Leader Traffic::in_path(const Rival& r, sim::Vec2 fwd, const Obstacle& o, sim::Vec2 o_fwd, sim::Vec2 o_left) const {
+Traffic::Projection Traffic::project(int route, sim::Vec2 p) const {
+  Projection out;
+  out.valid = true;
+  out.s = routes_[route].project(p);
+  out.q = routes_[route].frame_at(out.s);
+  return out;
+}
+
+Leader Traffic::in_path(const Rival& r, sim::Vec2 fwd, const Obstacle& o, sim::Vec2 o_fwd, sim::Vec2 o_left,
+                        Projection* proj) const {
   Leader none;
-  const auto& path = routes_[r.route];
   const double look = scenario_->traffic.lookahead_m;
   const sim::Vec2 d = o.box.pose.p - r.box.pose.p;
   const double reach = look + o.box.length;
   if (d.x * d.x + d.y * d.y > reach * reach) return none;
   if (d.dot(fwd) < 0) return none;  // behind the rival's centre
-  const double s_o = path.project(o.box.pose.p);
+  Projection local;
+  if (!proj) proj = &local;
+  if (!proj->valid) *proj = project(r.route, o.box.pose.p);
+  const double s_o = proj->s;
   if (s_o <= r.s || s_o - r.s > look) return none;
-  const auto q = path.frame_at(s_o);
+  const auto& q = proj->q;
   const sim::Vec2 t = q.forward, n = q.left;
   // Beyond the path's end the projection clamps to the end point: not in the path.
   if (std::abs((o.box.pose.p - q.pose.p).dot(t)) > 0.5 * o.box.length + 0.5 * o.box.width) return none;
@@ -186,13 +199,16 @@ void Traffic::spawn_initial(Rng& rng, const Obstacle& ego) {
 
 void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
   const std::size_t n = rivals_.size();
+  proj_.assign(routes_.size() * (n + 1), Projection{});
+  auto proj = [&](int route, std::size_t j) { return &proj_[static_cast<std::size_t>(route) * (n + 1) + j]; };
   // Pass 1: every rival's obstacles in its corridor ahead (rivals and ego).
   std::vector<std::vector<std::pair<int, Leader>>> found(n);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
       const Rival& o = rivals_[j];
-      const Leader l = in_path(rivals_[i], rivals_[i].fwd, {o.id, o.box, o.speed}, o.fwd, o.left);
+      const Leader l =
+          in_path(rivals_[i], rivals_[i].fwd, {o.id, o.box, o.speed}, o.fwd, o.left, proj(rivals_[i].route, j));
       if (l.present) found[i].push_back({static_cast<int>(j), l});
     }
   }
@@ -225,7 +241,7 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
     for (std::size_t f = 0; f < found[i].size(); ++f)
       if (!skip[i][f]) obstacles.push_back({rivals_[found[i][f].first].id, found[i][f].second});
     if (ego.id >= 0) {
-      Leader l = in_path(r, r.fwd, ego, ego_fwd, ego_left);
+      Leader l = in_path(r, r.fwd, ego, ego_fwd, ego_left, proj(r.route, n));
       // Not in the corridor yet but pulling out towards it: yield if it can still stop.
       // Pulling out, or standing in this rival's corridor: keep clear of the ego's whole swept zone.
       if ((ego.pulling_out || l.present) && r.route < static_cast<int>(conflicts_.size())) {
@@ -251,7 +267,8 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
     // Parked cars and buildings never move: no reaction delay.
     for (std::size_t k = 0; k < occluders_.size(); ++k) {
       const auto& [id, box] = occluders_[k];
-      const Leader l = in_path(r, r.fwd, {id, box, 0.0}, occluder_axes_[k].first, occluder_axes_[k].second);
+      Projection p = occluder_proj_[static_cast<std::size_t>(r.route) * occluders_.size() + k];
+      const Leader l = in_path(r, r.fwd, {id, box, 0.0}, occluder_axes_[k].first, occluder_axes_[k].second, &p);
       if (l.present && (!lead.present || l.gap < lead.gap)) lead = l;
     }
     if (rules_.any()) {

@@ -95,9 +95,20 @@ class Traffic {
   sim::OrientedBox box_at(int route, double s) const;
   // box_at with the box's forward() and left() (cached per route segment).
   sim::OrientedBox box_at(int route, double s, sim::Vec2& fwd, sim::Vec2& left) const;
+  // Where an obstacle's centre projects onto a route: arc length and frame.
+  // A step asks it once per (route, obstacle), not per rival pair.
+  struct Projection {
+    bool valid = false;
+    double s = 0;
+    sim::Polyline::Frame q;
+  };
+  Projection project(int route, sim::Vec2 p) const;
   // in_path with the rival's forward() and the obstacle's forward() and
-  // left() given (the per-step pass computes each once, not per pair).
-  Leader in_path(const Rival& r, sim::Vec2 r_fwd, const Obstacle& o, sim::Vec2 o_fwd, sim::Vec2 o_left) const;
+  // left() given (the per-step pass computes each once, not per pair), and
+  // the obstacle's projection onto the rival's route (filled in when first
+  // needed if `proj` is not valid yet; null: computed here).
+  Leader in_path(const Rival& r, sim::Vec2 r_fwd, const Obstacle& o, sim::Vec2 o_fwd, sim::Vec2 o_left,
+                 Projection* proj = nullptr) const;
   bool in_corridor(int route, const sim::OrientedBox& box) const;
   // Where the ego's swept path meets a rival route's corridor.
   struct Conflict {
@@ -120,6 +131,8 @@ class Traffic {
   std::vector<Rival> rivals_;
   std::vector<std::pair<int, sim::OrientedBox>> occluders_;
   std::vector<std::pair<sim::Vec2, sim::Vec2>> occluder_axes_;  // forward(), left() of occluders_
+  std::vector<Projection> occluder_proj_;  // [route · |occluders| + k]: they never move
+  std::vector<Projection> proj_;           // per step: [route · (n + 1) + j], j = n the ego
   TrafficRules rules_;
   int pending_ = 0;
 };
