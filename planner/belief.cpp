@@ -195,37 +195,48 @@ BeliefUpdater::BeliefUpdater(const Pomdp& pomdp) : pomdp_(&pomdp) {
     // Cut each row into blocks (c, c+1): a pair of neighbouring predecessors
     // when there is one, else the entry with a zero partner (on the left at
     // the last state). With |S| = 1 the partner is the padding slot update() adds.
-    std::vector<std::vector<std::pair<std::int32_t, Pair>>> blocks(S);
-    for (std::size_t n = 0; n < S; ++n) {
+    // Two passes over the rows (count, then emit in stored order) instead of
+    // a vector per row: a Modia, so a BeliefUpdater, is built per episode.
+    const auto cut = [&](std::size_t n, auto&& emit) {
       const auto row = by_next.row(n);
-      for (std::size_t i = 0; i < row.size();) {
+      std::int32_t count = 0;
+      for (std::size_t i = 0; i < row.size(); ++count) {
         const std::int32_t c = row[i].col;
         if (i + 1 < row.size() && row[i + 1].col == c + 1) {
-          blocks[n].push_back({c, Pair{row[i].p, row[i + 1].p}});
+          emit(c, Pair{row[i].p, row[i + 1].p});
           i += 2;
         } else {
-          if (static_cast<std::size_t>(c) + 1 < S || c == 0) blocks[n].push_back({c, Pair{row[i].p, 0.0}});
-          else blocks[n].push_back({c - 1, Pair{0.0, row[i].p}});
+          if (static_cast<std::size_t>(c) + 1 < S || c == 0) emit(c, Pair{row[i].p, 0.0});
+          else emit(c - 1, Pair{0.0, row[i].p});
           i += 1;
         }
       }
+      return count;
+    };
+    std::vector<std::int32_t> blocks(S);  // blocks per row
+    std::size_t total = 0;
+    for (std::size_t n = 0; n < S; ++n) {
+      blocks[n] = cut(n, [](std::int32_t, Pair) {});
+      total += static_cast<std::size_t>(blocks[n]);
     }
     std::vector<std::int32_t> order(S);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) {
-      return blocks[static_cast<std::size_t>(x)].size() < blocks[static_cast<std::size_t>(y)].size();
+      return blocks[static_cast<std::size_t>(x)] < blocks[static_cast<std::size_t>(y)];
     });
     PullRows p;
+    p.target.reserve(S);
+    p.col.reserve(total);
+    p.val.reserve(total);
     for (std::int32_t n : order) {
-      const auto& row = blocks[static_cast<std::size_t>(n)];
-      const auto count = static_cast<std::int32_t>(row.size());
+      const auto count = blocks[static_cast<std::size_t>(n)];
       if (p.groups.empty() || p.groups.back().blocks_per_row != count) p.groups.push_back({count, 0});
       ++p.groups.back().rows;
       p.target.push_back(n);
-      for (const auto& [c, v] : row) {
+      cut(static_cast<std::size_t>(n), [&](std::int32_t c, Pair v) {
         p.col.push_back(c);
         p.val.push_back(v);
-      }
+      });
     }
     pull_.push_back(std::move(p));
   }

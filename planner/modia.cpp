@@ -2,10 +2,20 @@
 // pass is in rival-id order and the outcome does not depend on input order.
 #include "planner/modia.h"
 
+#include <cstring>
 #include <set>
 #include <stdexcept>
 
 namespace efsim::planner {
+
+namespace {
+// The DC's belief becomes `next` (swapped in); its cached values go unless
+// the bits did not change.
+void replace_belief(Modia::Component& dc, std::vector<double>& next) {
+  if (std::memcmp(dc.belief.data(), next.data(), next.size() * sizeof(double)) != 0) dc.values.clear();
+  dc.belief.swap(next);
+}
+}  // namespace
 
 bool stop_sign_released(double stopped_at_line_s, double hold_s) {
   return stopped_at_line_s >= hold_s;
@@ -65,7 +75,7 @@ ModiaDecision Modia::step(double t, Action applied, std::span<const DcInput> obs
       continue;
     }
     updater_.predict(it->second.belief, a, scratch_);
-    it->second.belief.swap(scratch_);
+    replace_belief(it->second, scratch_);
     ++it;
   }
   // Observed rivals: create (uniform) if new, then the full update.
@@ -77,13 +87,13 @@ ModiaDecision Modia::step(double t, Action applied, std::span<const DcInput> obs
       created.insert(id);
     }
     if (updater_.update(it->second.belief, a, o, scratch_).fallback) fell_back.insert(id);
-    it->second.belief.swap(scratch_);
+    replace_belief(it->second, scratch_);
     it->second.last_seen_t = t;
   }
 
   // Each DC's action on its updated belief; the safest one wins.
   int safest = -1;
-  for (const auto& [id, dc] : dcs_) {
+  for (auto& [id, dc] : dcs_) {
     DcStep st;
     st.rival_id = id;
     st.created = created.count(id) > 0;
@@ -91,7 +101,8 @@ ModiaDecision Modia::step(double t, Action applied, std::span<const DcInput> obs
     st.observed = o != obs.end();
     st.observation = st.observed ? o->second : -1;
     st.fallback = fell_back.count(id) > 0;
-    st.values = policy_->values(dc.belief);
+    if (dc.values.empty()) dc.values = policy_->values(dc.belief);
+    st.values = dc.values;
     const int best = argmax_lowest(st.values);
     st.wanted = static_cast<Action>(best);
     if (safest < 0 || best < safest) {  // strict: the lowest rival id keeps a tie

@@ -70,6 +70,9 @@ class Modia {
   struct Component {
     std::vector<double> belief;
     double last_seen_t = 0;
+    // The policy's values on `belief`, kept while the belief stays the same
+    // bits (a nearly certain DC's update is often a fixed point); empty = to compute.
+    std::vector<double> values;
   };
   const std::map<int, Component>& components() const { return dcs_; }
   void reset() { dcs_.clear(); }
