@@ -31,6 +31,13 @@ struct Body {
     // than the half-diagonal (plus a margin far above rounding) misses the
     // box, which the slab test below would also answer (-1), with divisions.
     const Vec2 d = to - from, rel = box.pose.p - from;
+    // The box's extent across the ray's line: a line that passes farther
+    // from the centre misses the box (the separating axis normal to the
+    // ray), so the slab test would answer -1 too. Both sides are |d| times a
+    // distance; the margin, 1e-6 m times a lower bound of |d|, is far above
+    // their rounding (about 1e-16 of |d| times the metres involved).
+    const double across = std::abs(d.cross(fwd)) * (box.length / 2) + std::abs(d.cross(left)) * (box.width / 2);
+    if (std::abs(d.cross(rel)) > across + 1e-6 * std::max(std::abs(d.x), std::abs(d.y))) return -1.0;
     const double len2 = d.dot(d);
     const double t = len2 > 0 ? std::clamp(rel.dot(d) / len2, 0.0, 1.0) : 0.0;
     const Vec2 off = rel - d * t;
