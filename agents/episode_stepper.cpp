@@ -45,13 +45,14 @@ Leader leader_ahead(const Ego& ego, int ego_id, const Traffic& traffic, const Sc
   const auto& route = ego.route();
   const double cos_max = std::cos(sc.ego.follow_heading_deg * std::numbers::pi / 180.0);
   const sim::Pose2 c = ego.center();
+  const sim::Vec2 c_fwd = c.forward();
   for (const auto& r : traffic.rivals()) {
     // A rival already waiting for the ego is not a leader: no mutual lock.
     bool waits = false;
     for (const auto& [id, since] : r.noticed) waits = waits || id == ego_id;
     if (waits) continue;
     const sim::Vec2 d = r.box.pose.p - c.p;
-    if (d.norm() > sc.traffic.lookahead_m || d.dot(c.forward()) < 0) continue;
+    if (sim::norm_greater(d, sc.traffic.lookahead_m) || d.dot(c_fwd) < 0) continue;
     const double s = route.project(r.box.pose.p);
     if (s <= ego.center_s()) continue;
     const sim::Pose2 q = route.pose_at(s);
@@ -89,7 +90,7 @@ const planner::Pomdp& check_actions(const planner::Pomdp& model) {
 int occluder_hit(const sim::OrientedBox& box, const Traffic& traffic) {
   for (const auto& [id, o] : traffic.occluders()) {
     const double reach = 0.5 * (box.length + box.width + o.length + o.width);
-    if ((o.pose.p - box.pose.p).norm() < reach && sim::overlaps(o, box)) return id;
+    if (sim::norm_less(o.pose.p - box.pose.p, reach) && sim::overlaps(o, box)) return id;
   }
   return -1;
 }
@@ -316,10 +317,21 @@ planner::Action EpisodeStepper::advance(planner::Action wanted) {
   double nearest = std::numeric_limits<double>::infinity();
   bool collided = false;
   int collided_with = -1;  // for the observer: which rival (the first in traffic order)
+  // The nearest centre distance: hypot only for the rivals whose squared
+  // distance is within 1e-9 of the least (the others cannot be the minimum).
+  double least2 = std::numeric_limits<double>::infinity();
   for (const auto& r : s.traffic.rivals()) {
-    const double d = (r.box.pose.p - ego_box.pose.p).norm();
-    nearest = std::min(nearest, d);
-    if (d < 0.5 * (r.box.length + ego_box.length) + 0.5 * (r.box.width + ego_box.width) &&
+    const sim::Vec2 d = r.box.pose.p - ego_box.pose.p;
+    least2 = std::min(least2, d.x * d.x + d.y * d.y);
+  }
+  for (const auto& r : s.traffic.rivals()) {
+    const sim::Vec2 d = r.box.pose.p - ego_box.pose.p;
+    if (!(d.x * d.x + d.y * d.y <= least2 * (1 + 1e-9))) continue;
+    nearest = std::min(nearest, d.norm());
+  }
+  for (const auto& r : s.traffic.rivals()) {
+    if (sim::norm_less(r.box.pose.p - ego_box.pose.p,
+                       0.5 * (r.box.length + ego_box.length) + 0.5 * (r.box.width + ego_box.width)) &&
         sim::overlaps(r.box, ego_box)) {
       if (!collided) collided_with = r.id;
       collided = true;

@@ -115,7 +115,7 @@ int Traffic::pick_route(Rng& rng) const {
 bool Traffic::spot_free(const sim::OrientedBox& box, const Obstacle& ego, double clearance) const {
   const double reach = box.length + clearance + 6.0;
   for (const auto& r : rivals_)
-    if ((r.box.pose.p - box.pose.p).norm() < reach && sim::gap(r.box, box) < clearance) return false;
+    if (sim::norm_less(r.box.pose.p - box.pose.p, reach) && sim::gap(r.box, box) < clearance) return false;
   if (ego.id >= 0 && sim::gap(ego.box, box) < clearance) return false;
   for (const auto& [id, o] : occluders_)
     if (sim::overlaps(o, box)) return false;

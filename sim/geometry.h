@@ -18,6 +18,23 @@ struct Vec2 {
   bool operator==(const Vec2&) const = default;
 };
 
+// d.norm() < r, bit for bit, without the hypot where the squared norm
+// already decides (hypot is within an ulp of |d|, the square within a few;
+// the 1e-9 band leaves hypot the cases near the boundary).
+inline bool norm_less(Vec2 d, double r) {
+  const double d2 = d.x * d.x + d.y * d.y;
+  if (r > 0 && d2 < r * r * (1 - 1e-9)) return true;
+  if (r > 0 && d2 > r * r * (1 + 1e-9)) return false;
+  return d.norm() < r;
+}
+// d.norm() > r, the same way.
+inline bool norm_greater(Vec2 d, double r) {
+  const double d2 = d.x * d.x + d.y * d.y;
+  if (r > 0 && d2 > r * r * (1 + 1e-9)) return true;
+  if (r > 0 && d2 < r * r * (1 - 1e-9)) return false;
+  return d.norm() > r;
+}
+
 struct Pose2 {
   Vec2 p;
   double yaw = 0;

@@ -1,6 +1,8 @@
 // Boxes, segments and polylines, with hand-computed numbers.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 
@@ -110,4 +112,31 @@ TEST_CASE("polyline bad input") {
   CHECK_THROWS_WITH_AS(Polyline({{0, 0}, {NAN, 1}}), doctest::Contains("not finite"), std::invalid_argument);
   const Polyline p({{0, 0}, {1, 0}});
   CHECK_THROWS_WITH_AS(p.sample(0, 1, 0), doctest::Contains("spacing must be > 0"), std::invalid_argument);
+}
+
+TEST_CASE("norm_less and norm_greater answer as hypot does, also at the boundary") {
+  // A fixed pseudo-random walk (no hidden randomness): lengths near r, on r,
+  // and far from it, in every direction; plus r <= 0 and huge values.
+  std::uint64_t x = 12345;
+  auto next = [&] {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(x >> 11) / 9007199254740992.0;  // [0, 1)
+  };
+  int checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double r = 0.1 + 100 * next(), a = 6.283185307179586 * next();
+    const double scale = i % 3 == 0 ? 1.0 : 1.0 + (next() - 0.5) * (i % 3 == 1 ? 1e-15 : 1e-3);
+    const Vec2 d{r * scale * std::cos(a), r * scale * std::sin(a)};
+    for (double rr : {r, std::hypot(d.x, d.y), std::nextafter(std::hypot(d.x, d.y), 0.0)}) {
+      CHECK(norm_less(d, rr) == (d.norm() < rr));
+      CHECK(norm_greater(d, rr) == (d.norm() > rr));
+      ++checked;
+    }
+  }
+  CHECK(checked == 60000);
+  CHECK_FALSE(norm_less({0, 0}, 0));
+  CHECK_FALSE(norm_less({1, 0}, -2));
+  CHECK(norm_greater({1, 0}, -2));
+  CHECK(norm_greater({1e300, 1e300}, 1e10));
+  CHECK_FALSE(norm_less({1e300, 1e300}, 1e10));
 }
