@@ -202,8 +202,10 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
   proj_.assign(routes_.size() * (n + 1), Projection{});
   auto proj = [&](int route, std::size_t j) { return &proj_[static_cast<std::size_t>(route) * (n + 1) + j]; };
   // Pass 1: every rival's obstacles in its corridor ahead (rivals and ego).
-  std::vector<std::vector<std::pair<int, Leader>>> found(n);
+  auto& found = found_;
+  if (found.size() < n) found.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
+    found[i].clear();
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
       const Rival& o = rivals_[j];
@@ -219,7 +221,8 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
       if (static_cast<std::size_t>(k) == j) return &l;
     return nullptr;
   };
-  std::vector<std::vector<char>> skip(n);
+  auto& skip = skip_;
+  if (skip.size() < n) skip.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     skip[i].assign(found[i].size(), 0);
     for (std::size_t f = 0; f < found[i].size(); ++f) {
@@ -237,7 +240,8 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
   const sim::Vec2 ego_fwd = ego.box.pose.forward(), ego_left = ego.box.pose.left();
   for (std::size_t i = 0; i < n; ++i) {
     Rival& r = rivals_[i];
-    std::vector<std::pair<int, Leader>> obstacles;
+    auto& obstacles = obstacles_;
+    obstacles.clear();
     for (std::size_t f = 0; f < found[i].size(); ++f)
       if (!skip[i][f]) obstacles.push_back({rivals_[found[i][f].first].id, found[i][f].second});
     if (ego.id >= 0) {
@@ -253,7 +257,8 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
       }
       if (l.present) obstacles.push_back({ego.id, l});
     }
-    std::vector<std::pair<int, double>> noticed;
+    auto& noticed = noticed_;
+    noticed.clear();
     Leader lead;
     for (const auto& [id, l] : obstacles) {
       double since = r.fresh ? -std::numeric_limits<double>::infinity() : t;
@@ -262,7 +267,7 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
       noticed.push_back({id, since});
       if (t - since + 1e-9 >= behavior_.reaction_delay_s && (!lead.present || l.gap < lead.gap)) lead = l;
     }
-    r.noticed = std::move(noticed);
+    r.noticed.swap(noticed);  // noticed_ keeps the old list's capacity for the next rival
     r.fresh = false;
     // Parked cars and buildings never move: no reaction delay.
     for (std::size_t k = 0; k < occluders_.size(); ++k) {
@@ -284,8 +289,7 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
     acc[i] = r.driver->acceleration(r.speed, r.desired_speed, lead, dt, rng);
   }
   // Pass 3: move, and retire rivals that left the area.
-  std::vector<Rival> kept;
-  kept.reserve(n);
+  std::size_t kept = 0;  // rivals_[0, kept) stay, in order
   for (std::size_t i = 0; i < n; ++i) {
     Rival& r = rivals_[i];
     double v1 = std::max(0.0, r.speed + acc[i] * dt);
@@ -307,9 +311,10 @@ void Traffic::step(double t, double dt, Rng& rng, const Obstacle& ego) {
     r.box = box_at(r.route, r.s, r.fwd, r.left);
     world_->set_pose(r.id, r.box.pose);
     rules_.after_move(r, t);
-    kept.push_back(std::move(r));
+    if (kept != i) rivals_[kept] = std::move(r);
+    ++kept;
   }
-  rivals_ = std::move(kept);
+  rivals_.erase(rivals_.begin() + static_cast<std::ptrdiff_t>(kept), rivals_.end());
   // Respawn at route entries when there is room (one try per pending rival per step).
   const double clear = scenario_->traffic.spawn_clearance_m;
   for (int k = pending_; k > 0; --k) {

@@ -133,6 +133,11 @@ class Traffic {
   std::vector<std::pair<sim::Vec2, sim::Vec2>> occluder_axes_;  // forward(), left() of occluders_
   std::vector<Projection> occluder_proj_;  // [route · |occluders| + k]: they never move
   std::vector<Projection> proj_;           // per step: [route · (n + 1) + j], j = n the ego
+  // step()'s working lists, kept between steps for their capacity (no allocation per step).
+  std::vector<std::vector<std::pair<int, Leader>>> found_;
+  std::vector<std::vector<char>> skip_;
+  std::vector<std::pair<int, Leader>> obstacles_;
+  std::vector<std::pair<int, double>> noticed_;
   TrafficRules rules_;
   int pending_ = 0;
 };
