@@ -24,7 +24,8 @@ struct RayMask {
 
 // How ray_test finds the first hit (all give the same answer; see bench_sim).
 enum class RayMethod {
-  broadphase_analytic,  // default: Bullet's DBVT broadphase ray walk + exact 2D slab test per candidate
+  broadphase_analytic,  // default: exact 2D slab test per candidate; candidates from Bullet's DBVT
+                        // broadphase ray walk above 64 bodies, else every body (see world.cpp)
   bullet,               // btCollisionWorld::rayTest (GJK/subsimplex convex cast per candidate)
   brute_force,          // exact 2D slab test against every body (no Bullet)
 };
@@ -63,7 +64,8 @@ class World {
   // Kinematic body; role must be ego or rival.
   int add_vehicle(const OrientedBox& box, double height, BodyRole role);
   // Moves a body (keeps its size) and refreshes its broadphase AABB so the
-  // next ray_test / contacts() see it at the new place.
+  // next ray_test / contacts() see it at the new place (the Bullet world
+  // itself is built on the first question that needs it: see world.cpp).
   void set_pose(int id, const Pose2& pose);
   void remove(int id);
 
