@@ -2,8 +2,10 @@
 // removing, distances and bad input.
 #include <doctest/doctest.h>
 
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/world.h"
 
@@ -182,5 +184,64 @@ TEST_CASE("ray_blocked hint: tested first, updated, never changes the answer") {
     hint = a;
     w.remove(a);
     CHECK_FALSE(w.ray_blocked({0, 0}, {20, 0}, 1.0, RayMask::all, -1, -1, &hint));
+  }
+}
+
+TEST_CASE("few bodies (every body tested) and many (the Bullet tree walk) give brute force's hits exactly") {
+  // A fixed pseudo-random scene of `count` bodies, moved and partly removed,
+  // then rays in every direction: the default method must answer exactly as
+  // brute force (hit, id, fraction), below 64 bodies (scan) and above (tree).
+  for (int count : {20, 90}) {
+    CAPTURE(count);
+    std::uint64_t x = 99 + static_cast<std::uint64_t>(count);
+    auto next = [&] {
+      x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+      return static_cast<double>(x >> 11) / 9007199254740992.0;
+    };
+    World fast, brute;
+    brute.set_ray_method(RayMethod::brute_force);
+    std::vector<int> ids;
+    for (int i = 0; i < count; ++i) {
+      const OrientedBox b = box(-40 + 80 * next(), -40 + 80 * next(), 6.28 * next(), 1 + 5 * next(), 1 + 2 * next());
+      const double h = 0.5 + 2 * next();
+      const bool occ = i % 4 == 0;
+      const int a = occ ? fast.add_occluder(b, h, BodyRole::building) : fast.add_vehicle(b, h, BodyRole::rival);
+      const int c = occ ? brute.add_occluder(b, h, BodyRole::building) : brute.add_vehicle(b, h, BodyRole::rival);
+      REQUIRE(a == c);
+      ids.push_back(a);
+    }
+    for (int k = 1; k < count; k += 7) {
+      if (fast.role(ids[k]) == BodyRole::building) continue;
+      const Pose2 p{{-40 + 80 * next(), -40 + 80 * next()}, k % 2 ? 0.0 : 6.28 * next()};
+      fast.set_pose(ids[k], p);
+      brute.set_pose(ids[k], p);
+    }
+    fast.remove(ids[3]);
+    brute.remove(ids[3]);
+    int hits = 0;
+    for (int r = 0; r < 400; ++r) {
+      const Vec2 from{-50 + 100 * next(), -50 + 100 * next()}, to{-50 + 100 * next(), -50 + 100 * next()};
+      const double z = 1.2 * next();
+      for (int mask : {RayMask::all, RayMask::vehicles, RayMask::occluders}) {
+        const RayHit a = fast.ray_test(from, to, z, mask, ids[5]), b = brute.ray_test(from, to, z, mask, ids[5]);
+        CHECK(a.hit == b.hit);
+        CHECK(a.id == b.id);
+        CHECK(a.fraction == b.fraction);
+        CHECK(fast.ray_blocked(from, to, z, mask, ids[5]) == b.hit);
+        hits += b.hit ? 1 : 0;
+      }
+    }
+    CHECK(hits > 100);  // the scene is dense enough to test something
+    // Contacts need the Bullet world: built now, from the bodies' current
+    // poses; a move after the build reaches Bullet too.
+    (void)fast.contacts();
+    fast.set_pose(ids[1], {{0, 0}, 0.3});
+    bool found = false;
+    for (const auto& c : fast.contacts()) found = found || c.a == ids[1] || c.b == ids[1];
+    const auto& b1 = fast.box(ids[1]);
+    bool overlaps_any = false;
+    for (int id : fast.ids())
+      if (id != ids[1] && overlaps(b1, fast.box(id))) overlaps_any = true;
+    CHECK(found == overlaps_any);
   }
 }
