@@ -31,6 +31,7 @@ struct Rival {
   double desired_speed = 0;
   double accel = 0;       // last applied
   sim::OrientedBox box;   // current footprint
+  sim::Vec2 fwd, left;    // box.pose.forward() and left(), cached when Traffic moves it
   // Obstacles in the path and since when (the reaction delay starts there).
   std::vector<std::pair<int, double>> noticed;
   bool fresh = true;      // just spawned: already knows what is ahead
@@ -100,6 +101,22 @@ class Traffic {
 
  private:
   sim::OrientedBox box_at(int route, double s) const;
+  // box_at with the box's forward() and left() (cached per route segment).
+  sim::OrientedBox box_at(int route, double s, sim::Vec2& fwd, sim::Vec2& left) const;
+  // Where an obstacle's centre projects onto a route: arc length and frame.
+  // A step asks it once per (route, obstacle), not per rival pair.
+  struct Projection {
+    bool valid = false;
+    double s = 0;
+    sim::Polyline::Frame q;
+  };
+  Projection project(int route, sim::Vec2 p) const;
+  // in_path with the rival's forward() and the obstacle's forward() and
+  // left() given (the per-step pass computes each once, not per pair), and
+  // the obstacle's projection onto the rival's route (filled in when first
+  // needed if `proj` is not valid yet; null: computed here).
+  Leader in_path(const Rival& r, sim::Vec2 r_fwd, const Obstacle& o, sim::Vec2 o_fwd, sim::Vec2 o_left,
+                 Projection* proj = nullptr) const;
   // Where the ego's swept path meets a rival route's corridor.
   using Conflict = YieldZone;
   std::vector<Conflict> conflicts_;
@@ -116,6 +133,14 @@ class Traffic {
   std::vector<double> weights_;
   std::vector<Rival> rivals_;
   std::vector<std::pair<int, sim::OrientedBox>> occluders_;
+  std::vector<std::pair<sim::Vec2, sim::Vec2>> occluder_axes_;  // forward(), left() of occluders_
+  std::vector<Projection> occluder_proj_;  // [route · |occluders| + k]: they never move
+  std::vector<Projection> proj_;           // per step: [route · (n + 1) + j], j = n the ego
+  // step()'s working lists, kept between steps for their capacity (no allocation per step).
+  std::vector<std::vector<std::pair<int, Leader>>> found_;
+  std::vector<std::vector<char>> skip_;
+  std::vector<std::pair<int, Leader>> obstacles_;
+  std::vector<std::pair<int, double>> noticed_;
   TrafficRules rules_;
   int pending_ = 0;
 };

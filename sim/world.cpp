@@ -4,6 +4,7 @@
 #include "sim/world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +31,13 @@ struct Body {
     // than the half-diagonal (plus a margin far above rounding) misses the
     // box, which the slab test below would also answer (-1), with divisions.
     const Vec2 d = to - from, rel = box.pose.p - from;
+    // The box's extent across the ray's line: a line that passes farther
+    // from the centre misses the box (the separating axis normal to the
+    // ray), so the slab test would answer -1 too. Both sides are |d| times a
+    // distance; the margin, 1e-6 m times a lower bound of |d|, is far above
+    // their rounding (about 1e-16 of |d| times the metres involved).
+    const double across = std::abs(d.cross(fwd)) * (box.length / 2) + std::abs(d.cross(left)) * (box.width / 2);
+    if (std::abs(d.cross(rel)) > across + 1e-6 * std::max(std::abs(d.x), std::abs(d.y))) return -1.0;
     const double len2 = d.dot(d);
     const double t = len2 > 0 ? std::clamp(rel.dot(d) / len2, 0.0, 1.0) : 0.0;
     const Vec2 off = rel - d * t;
@@ -73,32 +81,71 @@ void check_size(const OrientedBox& box, double height) {
 }  // namespace
 
 struct World::Impl {
+  // The Bullet world is built on the first question only Bullet answers
+  // (contacts(), RayMethod::bullet, a ray among more than kScanMax bodies):
+  // an episode asks none, and building it (its 4096-entry pools, memset)
+  // was a sixth of an episode's set-up. Until then the bodies live here only.
   std::unique_ptr<btDefaultCollisionConfiguration> config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btCollisionWorld> world;
+  std::unique_ptr<btCollisionWorld> world;  // null until ensure_bullet()
   std::vector<std::unique_ptr<Body>> bodies;  // index = id; null once removed
   std::vector<int> occluders;                 // alive static bodies, ascending id
+  std::vector<int> alive;                     // alive bodies, ascending id
 
-  Impl()
-      : config(std::make_unique<btDefaultCollisionConfiguration>()),
-        dispatcher(std::make_unique<btCollisionDispatcher>(config.get())),
-        broadphase(std::make_unique<btDbvtBroadphase>()),
-        world(std::make_unique<btCollisionWorld>(dispatcher.get(), broadphase.get(), config.get())) {
-    // set_pose refreshes the AABB of what moved; nothing else ever moves.
-    world->setForceUpdateAllAabbs(false);
-  }
+  Impl() = default;
   ~Impl() {
     // Bullet objects must leave the world before the world (and its
     // broadphase/dispatcher) go, in that order.
-    for (auto& b : bodies)
-      if (b) world->removeCollisionObject(b->object.get());
+    if (world)
+      for (auto& b : bodies)
+        if (b) world->removeCollisionObject(b->object.get());
     bodies.clear();
     world.reset();
     broadphase.reset();
     dispatcher.reset();
     config.reset();
   }
+
+  // Gives body `id` its Bullet shape and object at its current pose and adds
+  // it to the Bullet world.
+  void attach(int id) {
+    Body& b = *bodies[static_cast<std::size_t>(id)];
+    const bool is_static = b.group == RayMask::occluders;
+    b.shape = std::make_unique<btBoxShape>(
+        btVector3(btScalar(b.box.length / 2), btScalar(b.box.width / 2), btScalar(b.height / 2)));
+    b.object = std::make_unique<btCollisionObject>();
+    b.object->setCollisionShape(b.shape.get());
+    b.object->setWorldTransform(to_transform(b.box.pose, b.height));
+    b.object->setUserIndex(id);
+    if (is_static) {
+      b.object->setCollisionFlags(b.object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      // Occluders never touch each other: they only collide with vehicles.
+      world->addCollisionObject(b.object.get(), RayMask::occluders, RayMask::vehicles);
+    } else {
+      b.object->setCollisionFlags(b.object->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+      b.object->setActivationState(DISABLE_DEACTIVATION);
+      world->addCollisionObject(b.object.get(), RayMask::vehicles, RayMask::all);
+    }
+  }
+
+  void ensure_bullet() {
+    if (world) return;
+    config = std::make_unique<btDefaultCollisionConfiguration>();
+    dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
+    broadphase = std::make_unique<btDbvtBroadphase>();
+    world = std::make_unique<btCollisionWorld>(dispatcher.get(), broadphase.get(), config.get());
+    // set_pose refreshes the AABB of what moved; nothing else ever moves.
+    world->setForceUpdateAllAabbs(false);
+    for (int id : alive) attach(id);  // ascending id, as if added one by one
+  }
+
+  // A ray among few bodies tests each of them (bounding circle, then the
+  // exact slab test) instead of walking Bullet's tree: the same hits, since
+  // every hit lies inside the tree's (margin-padded) AABBs. Rays below the
+  // ground or of zero length keep the tree (its AABB test differs there).
+  bool scan(Vec2 from, Vec2 to, double z) const { return alive.size() <= kScanMax && z >= 0 && !(from == to); }
+  static constexpr std::size_t kScanMax = 64;
 
   const Body& get(int id) const {
     if (id < 0 || id >= static_cast<int>(bodies.size()) || !bodies[id])
@@ -127,25 +174,14 @@ int World::add_body(const OrientedBox& box, double height, BodyRole role, bool i
   b->height = height;
   b->role = role;
   b->group = is_static ? RayMask::occluders : RayMask::vehicles;
-  b->shape = std::make_unique<btBoxShape>(
-      btVector3(btScalar(box.length / 2), btScalar(box.width / 2), btScalar(height / 2)));
-  b->object = std::make_unique<btCollisionObject>();
-  b->object->setCollisionShape(b->shape.get());
-  b->object->setWorldTransform(to_transform(box.pose, height));
   const int id = static_cast<int>(impl_->bodies.size());
-  b->object->setUserIndex(id);
   if (is_static) {
-    b->object->setCollisionFlags(b->object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-    // Occluders never touch each other: they only collide with vehicles.
-    impl_->world->addCollisionObject(b->object.get(), RayMask::occluders, RayMask::vehicles);
-    impl_->occluders.push_back(static_cast<int>(impl_->bodies.size()));  // ids ascend: stays sorted
+    impl_->occluders.push_back(id);  // ids ascend: stays sorted
     ++occluder_revision_;
-  } else {
-    b->object->setCollisionFlags(b->object->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-    b->object->setActivationState(DISABLE_DEACTIVATION);
-    impl_->world->addCollisionObject(b->object.get(), RayMask::vehicles, RayMask::all);
   }
+  impl_->alive.push_back(id);
   impl_->bodies.push_back(std::move(b));
+  if (impl_->world) impl_->attach(id);
   return id;
 }
 
@@ -166,16 +202,35 @@ void World::set_pose(int id, const Pose2& pose) {
   Body& b = impl_->get(id);
   if (!std::isfinite(pose.p.x) || !std::isfinite(pose.p.y) || !std::isfinite(pose.yaw))
     throw std::invalid_argument("set_pose: pose of body " + std::to_string(id) + " is not finite");
-  b.set_box_pose(pose);
-  b.object->setWorldTransform(to_transform(pose, b.height));
+  // Bit for bit the same heading (also the sign of a zero: sin(-0) = -0).
+  const bool same_yaw = pose.yaw == b.box.pose.yaw && std::signbit(pose.yaw) == std::signbit(b.box.pose.yaw);
+  if (!impl_->world) {
+    if (same_yaw)
+      b.box.pose = pose;  // same heading: the cached axes stay
+    else
+      b.set_box_pose(pose);
+  } else if (same_yaw) {
+    // Same heading (a rival on a straight stretch): the cached axes and the
+    // transform's rotation stay as they are, bit for bit; only the origin
+    // moves. Saves the sin/cos of the axes and of the quaternion.
+    b.box.pose = pose;
+    btTransform t = b.object->getWorldTransform();
+    t.setOrigin(btVector3(btScalar(pose.p.x), btScalar(pose.p.y), btScalar(b.height / 2)));
+    b.object->setWorldTransform(t);
+  } else {
+    b.set_box_pose(pose);
+    b.object->setWorldTransform(to_transform(pose, b.height));
+  }
   // Bullet keeps the broadphase AABB until told: without this, rays and
   // pairs would still see the body at its old place.
-  impl_->world->updateSingleAabb(b.object.get());
+  if (impl_->world) impl_->world->updateSingleAabb(b.object.get());
 }
 
 void World::remove(int id) {
   impl_->get(id);  // throws for unknown ids
-  impl_->world->removeCollisionObject(impl_->bodies[id]->object.get());
+  if (impl_->world) impl_->world->removeCollisionObject(impl_->bodies[id]->object.get());
+  auto& alive = impl_->alive;
+  alive.erase(std::lower_bound(alive.begin(), alive.end(), id));
   if (impl_->bodies[id]->group == RayMask::occluders) {
     auto& occ = impl_->occluders;
     occ.erase(std::remove(occ.begin(), occ.end(), id), occ.end());
@@ -205,10 +260,7 @@ std::vector<int> World::ids(BodyRole role) const {
   return out;
 }
 
-std::size_t World::size() const {
-  return static_cast<std::size_t>(
-      std::count_if(impl_->bodies.begin(), impl_->bodies.end(), [](const auto& b) { return b != nullptr; }));
-}
+std::size_t World::size() const { return impl_->alive.size(); }
 
 // --- rays -------------------------------------------------------------------
 
@@ -284,6 +336,17 @@ RayHit World::ray_test(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int
   int id = -1;
   switch (ray_method_) {
     case RayMethod::broadphase_analytic: {
+      if (impl_->scan(from, to, z)) {
+        // Ascending id with a strict `<`: ties go to the lowest id, as in the tree walk.
+        for (int i : impl_->alive) {
+          const Body& b = *impl_->bodies[static_cast<std::size_t>(i)];
+          if (!impl_->candidate(b, i, z, mask, ignore_a, ignore_b)) continue;
+          const double e = b.entry(from, to);
+          if (e >= 0 && e < frac) frac = e, id = i;
+        }
+        break;
+      }
+      impl_->ensure_bullet();
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
       BroadphaseRay cb(f, t);
       cb.bodies = &impl_->bodies;
@@ -293,6 +356,7 @@ RayHit World::ray_test(Vec2 from, Vec2 to, double z, int mask, int ignore_a, int
       break;
     }
     case RayMethod::bullet: {
+      impl_->ensure_bullet();
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
       BulletRay cb(f, t);
       cb.bodies = &impl_->bodies;
@@ -349,6 +413,14 @@ int World::first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, i
         }
         return -1;
       }
+      if (impl_->scan(from, to, z)) {
+        for (int i : impl_->alive) {
+          const Body& b = *impl_->bodies[static_cast<std::size_t>(i)];
+          if (impl_->candidate(b, i, z, mask, ignore_a, ignore_b) && b.entry(from, to) >= 0) return i;
+        }
+        return -1;
+      }
+      impl_->ensure_bullet();
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
       BroadphaseRay cb(f, t);
       cb.bodies = &impl_->bodies;
@@ -358,6 +430,7 @@ int World::first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, i
       return cb.best_id;
     }
     case RayMethod::bullet: {
+      impl_->ensure_bullet();
       const btVector3 f(btScalar(from.x), btScalar(from.y), btScalar(z)), t(btScalar(to.x), btScalar(to.y), btScalar(z));
       BulletRay cb(f, t);
       cb.bodies = &impl_->bodies;
@@ -379,6 +452,7 @@ int World::first_blocker(Vec2 from, Vec2 to, double z, int mask, int ignore_a, i
 // --- contacts and distances -------------------------------------------------
 
 std::vector<Contact> World::contacts() {
+  impl_->ensure_bullet();
   impl_->world->performDiscreteCollisionDetection();
   std::vector<Contact> out;
   btDispatcher* d = impl_->world->getDispatcher();
