@@ -12,7 +12,6 @@ namespace {
 double half_extent(const sim::OrientedBox& b, sim::Vec2 f, sim::Vec2 l, sim::Vec2 n) {
   return std::abs(0.5 * b.length * f.dot(n)) + std::abs(0.5 * b.width * l.dot(n));
 }
-double half_extent(const sim::OrientedBox& b, sim::Vec2 n) { return half_extent(b, b.pose.forward(), b.pose.left(), n); }
 
 }  // namespace
 
