@@ -28,20 +28,24 @@ function(efsim_fuzz_lib name)
   target_compile_features(${name} PUBLIC cxx_std_20)
   target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 endfunction()
-# The planner sources the readers reach (checked with nm: the Experience
-# Filter, kernel fitting (OpenMP) and the .alpha writer are not), so the fuzz
-# step does not compile the rest.
-set(fuzz_planner_srcs)
-# (alpha_policy .. solver_registry: QmdpPolicy is an AlphaPolicy, and the
-# world reader checks <modia solver> against the solver registry.)
-foreach(f atomic_file belief belief_summary environment factored_space history_io model_file modia pomdp
-          pomdp_file qmdp stop_uncontrolled transition_counts alpha_policy belief_policy constant_policy
-          point_based solver_registry)
-  list(APPEND fuzz_planner_srcs ${root}/planner/${f}.cpp)
+# Every planner source but those the readers never reach (checked with nm: the
+# Experience Filter, kernel fitting (OpenMP), the .alpha writer, the simulator,
+# the prior rescaling and the history-belief replay), so the fuzz step does not
+# compile them; a new solver file is picked up by itself (the world reader
+# checks <modia solver> against the solver registry, which names every solver).
+file(GLOB fuzz_planner_srcs CONFIGURE_DEPENDS ${root}/planner/*.cpp)
+foreach(f alpha_file experience_filter history_beliefs kernel_fit prior_rescale simulate)
+  list(REMOVE_ITEM fuzz_planner_srcs ${root}/planner/${f}.cpp)
 endforeach()
 efsim_fuzz_lib(fuzz_planner ${fuzz_planner_srcs})
-# The world reader and the trace reader need only headers of sim/ and agents/
-# (checked with nm -u), so those folders are not compiled here.
+# The world reader: the scenario, its route conflict areas (computed when a
+# world is loaded), every driver model (the reader checks <behavior model>;
+# agents/driver_*.cpp, so a new model is picked up by itself) and the
+# geometry. The experiment-config reader loads the world it names.
+file(GLOB fuzz_driver_srcs CONFIGURE_DEPENDS ${root}/agents/driver_*.cpp)
+efsim_fuzz_lib(fuzz_world ${root}/worlds/world_file.cpp ${root}/worlds/world_sanity.cpp ${root}/agents/scenario.cpp
+               ${root}/agents/route_conflicts.cpp ${fuzz_driver_srcs} ${root}/sim/geometry.cpp)
+target_link_libraries(fuzz_world PUBLIC fuzz_planner efsim::bullet)
 
 # fuzz_NAME from NAME.cpp, linked with the listed libraries / extra sources.
 set(EFSIM_FUZZ_TARGETS "")
@@ -61,11 +65,8 @@ efsim_fuzz(pomdp LIBS fuzz_planner)
 efsim_fuzz(model_json LIBS fuzz_planner)
 efsim_fuzz(params_json LIBS fuzz_planner)
 efsim_fuzz(hist LIBS fuzz_planner)
-efsim_fuzz(world_xml LIBS fuzz_planner efsim::bullet tinyxml2::tinyxml2
-           SOURCES ${root}/worlds/world_file.cpp ${root}/worlds/world_sanity.cpp ${root}/agents/scenario.cpp
-           ${root}/agents/driver_model.cpp ${root}/agents/driver_idm.cpp ${root}/agents/driver_krauss.cpp
-           ${root}/sim/geometry.cpp)
-efsim_fuzz(experiment_config LIBS fuzz_planner tinyxml2::tinyxml2 SOURCES ${root}/tools/experiment/config.cpp)
+efsim_fuzz(world_xml LIBS fuzz_world)
+efsim_fuzz(experiment_config LIBS fuzz_world SOURCES ${root}/tools/experiment/config.cpp)
 efsim_fuzz(trace_jsonl LIBS fuzz_planner efsim::bullet SOURCES ${root}/tools/debug/trace.cpp)
 efsim_fuzz(trace_csv LIBS fuzz_planner PNG::PNG Freetype::Freetype PkgConfig::CAIRO
            SOURCES ${root}/render/episode_plots.cpp ${root}/render/svg_plot.cpp
