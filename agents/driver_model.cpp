@@ -20,16 +20,22 @@ double idm_acceleration(const BehaviorPreset& b, double v, double v0, const Lead
   return std::clamp(acc, -b.max_braking_mps2, a);
 }
 
-// The registry: one line per model; each factory lives in the model's own
-// file (driver_<name>.cpp).
-DriverModelInfo idm_model();
-DriverModelInfo krauss_model();
+// The registry: one line per model, each ending in a backslash so a new model
+// is one added line; each factory `DriverModelInfo f()` lives in the model's
+// own file (driver_<name>.cpp).
+#define EFSIM_DRIVER_MODELS(X) \
+  X(idm_model)                 \
+  X(krauss_model)              \
+  /* end of EFSIM_DRIVER_MODELS */
+
+#define EFSIM_DECLARE(f) DriverModelInfo f();
+EFSIM_DRIVER_MODELS(EFSIM_DECLARE)
+#undef EFSIM_DECLARE
 
 const std::vector<DriverModelInfo>& driver_models() {
-  static const std::vector<DriverModelInfo> all{
-      idm_model(),
-      krauss_model(),
-  };
+#define EFSIM_ENTRY(f) f(),
+  static const std::vector<DriverModelInfo> all{EFSIM_DRIVER_MODELS(EFSIM_ENTRY)};
+#undef EFSIM_ENTRY
   return all;
 }
 

@@ -6,11 +6,12 @@
 
 namespace efsim::planner {
 
-// X(name, function, doc), one line per solver; `function` is defined in the
-// solver's own file.
+// X(name, function, doc), one line per solver, each ending in a backslash so
+// a new solver is one added line; `function` is defined in the solver's own file.
 #define EFSIM_SOLVERS(X)                                                                                \
   X("qmdp", solve_qmdp_entry, "QMDP: value iteration on the underlying MDP, one vector per action")  \
-  X("pbvi", solve_point_based_entry, "Perseus point-based value iteration, many vectors per action")
+  X("pbvi", solve_point_based_entry, "Perseus point-based value iteration, many vectors per action") \
+  /* end of EFSIM_SOLVERS */
 
 #define EFSIM_DECLARE(name, fn, doc) SolvedPolicy fn(const Pomdp&, const SolverOptions&);
 EFSIM_SOLVERS(EFSIM_DECLARE)
