@@ -156,3 +156,36 @@ TEST_CASE("experiment: a bad config is refused with FILE:LINE: message and statu
   const auto u = run_efsim("experiment --trails 3");
   CHECK(u.status == 2);
 }
+
+// --solver pbvi through the whole experiment (issue 11): the point-based
+// solver solves every cell's model, run.json names it, and the cache is keyed
+// by the solver, so a qmdp run in the same folder runs every episode again
+// instead of reusing the pbvi ones (and a second qmdp run reuses them all).
+TEST_CASE("experiment: --solver pbvi runs every stage and is cached apart from qmdp") {
+  TempDir dir;
+  const auto cfg = tiny_config(dir);
+  const std::string base = "experiment --quiet --jobs 2 --no-report --config '" + cfg + "' --out '" +
+                           (dir / "res").string() + "' --solver ";
+  const auto stages = [&] { return nlohmann::json::parse(read_text(dir.path / "res" / "run.json")); };
+  const auto p = run_efsim(base + "pbvi");
+  REQUIRE_MESSAGE(p.status == 0, p.err);
+  auto run = stages();
+  CHECK(run["solver"] == "pbvi");
+  CHECK(run["stages"][0]["episodes_run"] == 18);
+  CHECK(run["stages"][2]["episodes_run"] == 24);  // 8 cells x 3 trials
+  const auto trials = read_text(dir.path / "res" / "trials.csv");
+  CHECK(std::count(trials.begin(), trials.end(), '\n') == 25);
+
+  const auto q = run_efsim(base + "qmdp");
+  REQUIRE_MESSAGE(q.status == 0, q.err);
+  run = stages();
+  CHECK_FALSE(run.contains("solver"));  // qmdp's run.json is the one from before solvers existed
+  CHECK(run["stages"][0]["episodes_run"] == 18);
+  CHECK(run["stages"][0]["episodes_cached"] == 0);
+  const auto q2 = run_efsim(base + "qmdp");
+  REQUIRE_MESSAGE(q2.status == 0, q2.err);
+  run = stages();
+  CHECK(run["stages"][0]["episodes_run"] == 0);
+  CHECK(run["stages"][0]["episodes_cached"] == 18);
+  CHECK(run["stages"][2]["episodes_cached"] == 24);
+}
