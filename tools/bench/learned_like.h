@@ -2,8 +2,7 @@
 // (prior_count 2000) of 50000 seeded synthetic transitions drawn from the
 // prior T, a quarter of them with one factor of the next state replaced at
 // random (observation noise), so T has the prior's support plus scattered
-// extra entries, as learned models do. The same construction as
-// bench_planner's learned() (kept there as it was, to not disturb its figures).
+// extra entries, as learned models do. bench_planner and bench_solvers both use it.
 #pragma once
 #include <random>
 
