@@ -6,24 +6,12 @@
 #include "planner/belief.h"
 #include "planner/qmdp.h"
 #include "planner/stop_uncontrolled.h"
+#include "tests/planner/tiger_model.h"
 
 using namespace efsim::planner;
 
 namespace {
-Pomdp tiger(double discount) {
-  Pomdp m;
-  m.state_names = {"tiger-left", "tiger-right"};
-  m.action_names = {"listen", "open-left", "open-right"};
-  m.observation_names = {"obs-left", "obs-right"};
-  m.discount = discount;
-  const auto id = SparseRows::from_dense({{1, 0}, {0, 1}});
-  const auto un = SparseRows::from_dense({{0.5, 0.5}, {0.5, 0.5}});
-  m.T = {id, un, un};
-  m.Z = {SparseRows::from_dense({{0.85, 0.15}, {0.15, 0.85}}), un, un};
-  m.R = {-1, -100, 10, -1, 10, -100};
-  m.validate();
-  return m;
-}
+Pomdp tiger(double discount) { return efsim::test::tiger_model(discount); }
 
 // Two states, one action: hand-checkable filter.
 Pomdp two_state(std::vector<std::vector<double>> z) {

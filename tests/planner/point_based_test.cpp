@@ -16,24 +16,12 @@
 #include "planner/simulate.h"
 #include "planner/solver_registry.h"
 #include "planner/stop_uncontrolled.h"
+#include "tests/planner/tiger_model.h"
 
 using namespace efsim::planner;
 
 namespace {
-Pomdp tiger() {
-  Pomdp m;
-  m.state_names = {"tiger-left", "tiger-right"};
-  m.action_names = {"listen", "open-left", "open-right"};
-  m.observation_names = {"obs-left", "obs-right"};
-  m.discount = 0.95;
-  const auto id = SparseRows::from_dense({{1, 0}, {0, 1}});
-  const auto un = SparseRows::from_dense({{0.5, 0.5}, {0.5, 0.5}});
-  m.T = {id, un, un};
-  m.Z = {SparseRows::from_dense({{0.85, 0.15}, {0.15, 0.85}}), un, un};
-  m.R = {-1, -100, 10, -1, 10, -100};
-  m.validate();
-  return m;
-}
+Pomdp tiger() { return efsim::test::tiger_model(); }
 const std::vector<double> kHalf{0.5, 0.5};
 constexpr double kTigerOptimal = 19.3714;
 }  // namespace
